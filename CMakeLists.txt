@@ -1,0 +1,104 @@
+cmake_minimum_required(VERSION 3.10)
+project(reliability_fusion)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# Warnings for the project's own code; third-party headers are included as SYSTEM.
+set(RF_WARNINGS -Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib std_msgs geometry_msgs diagnostic_msgs diagnostic_updater
+  dynamic_reconfigure tf2 tf2_ros tf2_geometry_msgs message_generation)
+find_package(Eigen3 REQUIRED)
+
+add_message_files(FILES ModalityScore.msg ModalityState.msg FusedScore.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+generate_dynamic_reconfigure_options(cfg/Fusion.cfg)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES reliability_fusion_core reliability_fusion_ros
+  CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs diagnostic_updater dynamic_reconfigure tf2_ros
+                 message_runtime
+  DEPENDS EIGEN3)
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+
+# ---- ROS-free fusion core: standard library and Eigen only ---------------------------------
+add_library(reliability_fusion_core
+  src/core/windowed_statistics.cpp
+  src/core/fusion_parameters.cpp
+  src/core/fusion_core.cpp
+  src/core/position_fusion.cpp
+  src/core/replay.cpp)
+target_include_directories(reliability_fusion_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
+target_compile_options(reliability_fusion_core PRIVATE ${RF_WARNINGS})
+
+add_executable(replay src/tools/replay_main.cpp)
+target_link_libraries(replay reliability_fusion_core)
+target_compile_options(replay PRIVATE ${RF_WARNINGS})
+
+# ---- ROS wrapper, nodelets and nodes ------------------------------------------------------
+add_library(reliability_fusion_ros src/fusion_ros.cpp)
+add_dependencies(reliability_fusion_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+target_link_libraries(reliability_fusion_ros reliability_fusion_core ${catkin_LIBRARIES})
+target_compile_options(reliability_fusion_ros PRIVATE ${RF_WARNINGS})
+
+add_library(reliability_fusion_nodelets src/nodelets/fusion_nodelet.cpp)
+target_link_libraries(reliability_fusion_nodelets reliability_fusion_ros ${catkin_LIBRARIES})
+target_compile_options(reliability_fusion_nodelets PRIVATE ${RF_WARNINGS})
+
+add_executable(fusion_node src/nodes/fusion_node.cpp)
+target_link_libraries(fusion_node reliability_fusion_ros ${catkin_LIBRARIES})
+target_compile_options(fusion_node PRIVATE ${RF_WARNINGS})
+
+# ---- Benchmarks (built, not run by the tests: scripts/bench runs them) ------------------------
+add_executable(fusion_benchmark bench/fusion_benchmark.cpp)
+target_link_libraries(fusion_benchmark reliability_fusion_core)
+target_compile_options(fusion_benchmark PRIVATE ${RF_WARNINGS})
+
+install(TARGETS reliability_fusion_core reliability_fusion_ros reliability_fusion_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS replay fusion_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config rviz data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---- Tests -----------------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+
+  # Tier 1: core gtests, one file per class.
+  catkin_add_gtest(test_windowed_statistics test/test_windowed_statistics.cpp)
+  target_link_libraries(test_windowed_statistics reliability_fusion_core)
+  catkin_add_gtest(test_fusion_parameters test/test_fusion_parameters.cpp)
+  target_link_libraries(test_fusion_parameters reliability_fusion_core)
+  catkin_add_gtest(test_fusion_core test/test_fusion_core.cpp)
+  target_link_libraries(test_fusion_core reliability_fusion_core)
+  catkin_add_gtest(test_position_fusion test/test_position_fusion.cpp)
+  target_link_libraries(test_position_fusion reliability_fusion_core)
+  catkin_add_gtest(test_replay test/test_replay.cpp)
+  target_link_libraries(test_replay reliability_fusion_core)
+  add_dependencies(test_replay replay)
+  target_compile_definitions(test_replay PRIVATE
+    REPLAY_EXECUTABLE="$<TARGET_FILE:replay>" TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+  foreach(t test_windowed_statistics test_fusion_parameters test_fusion_core test_position_fusion test_replay)
+    target_compile_options(${t} PRIVATE ${RF_WARNINGS})
+    target_link_libraries(${t} gtest_main)
+  endforeach()
+
+  # Tier 2: interface rostests with a real master and a real nodelet manager.
+  add_rostest_gtest(test_fusion_interfaces test/fusion_interfaces.test test/test_fusion_interfaces.cpp)
+  target_link_libraries(test_fusion_interfaces reliability_fusion_core ${catkin_LIBRARIES})
+  add_dependencies(test_fusion_interfaces ${PROJECT_NAME}_generate_messages_cpp reliability_fusion_nodelets
+                   fusion_node)
+  target_compile_options(test_fusion_interfaces PRIVATE ${RF_WARNINGS})
+  target_compile_definitions(test_fusion_interfaces PRIVATE FUSION_NODE_EXECUTABLE="$<TARGET_FILE:fusion_node>")
+endif()

@@ -1,0 +1,166 @@
+#include "reliability_fusion/windowed_statistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace reliability_fusion
+{
+
+namespace
+{
+std::size_t defaultResumInterval(std::size_t window)
+{
+  return std::max<std::size_t>(window, 1024);
+}
+}  // namespace
+
+WindowedStatistics::WindowedStatistics(std::size_t window, double epsilon, std::size_t resum_interval)
+  : capacity_(window), epsilon_(epsilon), resum_interval_(resum_interval)
+{
+  if (window < 2)
+  {
+    throw std::invalid_argument("window = " + std::to_string(window) + " is out of range: window must be >= 2");
+  }
+  if (!(epsilon > 0.0) || !std::isfinite(epsilon))
+  {
+    throw std::invalid_argument("epsilon = " + std::to_string(epsilon) +
+                                " is out of range: epsilon must be finite and > 0");
+  }
+  if (resum_interval_ == 0)
+  {
+    resum_interval_ = defaultResumInterval(window);
+  }
+  buffer_.assign(capacity_, 0.0);
+}
+
+void WindowedStatistics::add(double sample)
+{
+  if (count_ < capacity_)
+  {
+    // Growing window: Welford's update.
+    buffer_[(head_ + count_) % capacity_] = sample;
+    ++count_;
+    const double delta = sample - mean_;
+    mean_ += delta / static_cast<double>(count_);
+    m2_ += delta * (sample - mean_);
+  }
+  else
+  {
+    // Full window: the oldest sample leaves as the new one enters.
+    const double old = buffer_[head_];
+    buffer_[head_] = sample;
+    if (++head_ == capacity_)
+    {
+      head_ = 0;
+    }
+    const double old_mean = mean_;
+    mean_ += (sample - old) / static_cast<double>(count_);
+    m2_ += (sample - old) * (sample - mean_ + old - old_mean);
+    if (m2_ < 0.0)
+    {
+      m2_ = 0.0;  // rounding on a (near) constant window
+    }
+  }
+  if (++since_resum_ >= resum_interval_)
+  {
+    resum();
+  }
+}
+
+void WindowedStatistics::resum()
+{
+  since_resum_ = 0;
+  if (count_ == 0)
+  {
+    mean_ = 0.0;
+    m2_ = 0.0;
+    return;
+  }
+  // The samples occupy [head_, head_ + count_) modulo capacity_: at most two contiguous runs.
+  const std::size_t first_end = std::min(head_ + count_, capacity_);
+  const std::size_t wrapped = head_ + count_ - first_end;
+  double sum = 0.0;
+  for (std::size_t i = head_; i < first_end; ++i)
+  {
+    sum += buffer_[i];
+  }
+  for (std::size_t i = 0; i < wrapped; ++i)
+  {
+    sum += buffer_[i];
+  }
+  mean_ = sum / static_cast<double>(count_);
+  double m2 = 0.0;
+  for (std::size_t i = head_; i < first_end; ++i)
+  {
+    const double d = buffer_[i] - mean_;
+    m2 += d * d;
+  }
+  for (std::size_t i = 0; i < wrapped; ++i)
+  {
+    const double d = buffer_[i] - mean_;
+    m2 += d * d;
+  }
+  m2_ = m2;
+}
+
+void WindowedStatistics::clear()
+{
+  head_ = 0;
+  count_ = 0;
+  mean_ = 0.0;
+  m2_ = 0.0;
+  since_resum_ = 0;
+}
+
+void WindowedStatistics::resize(std::size_t window)
+{
+  if (window < 2)
+  {
+    throw std::invalid_argument("window = " + std::to_string(window) + " is out of range: window must be >= 2");
+  }
+  std::vector<double> kept = samples();
+  if (kept.size() > window)
+  {
+    kept.erase(kept.begin(), kept.end() - static_cast<std::ptrdiff_t>(window));
+  }
+  capacity_ = window;
+  resum_interval_ = defaultResumInterval(window);
+  buffer_.assign(capacity_, 0.0);
+  std::copy(kept.begin(), kept.end(), buffer_.begin());
+  head_ = 0;
+  count_ = kept.size();
+  resum();
+}
+
+double WindowedStatistics::variance() const
+{
+  if (count_ < 2)
+  {
+    return epsilon_;
+  }
+  return m2_ / static_cast<double>(count_ - 1) + epsilon_;
+}
+
+double WindowedStatistics::latest() const
+{
+  if (count_ == 0)
+  {
+    return 0.0;
+  }
+  return buffer_[(head_ + count_ - 1) % capacity_];
+}
+
+std::vector<double> WindowedStatistics::samples() const
+{
+  std::vector<double> out;
+  out.reserve(count_);
+  for (std::size_t i = 0; i < count_; ++i)
+  {
+    out.push_back(buffer_[(head_ + i) % capacity_]);
+  }
+  return out;
+}
+
+}  // namespace reliability_fusion

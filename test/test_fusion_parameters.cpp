@@ -1,0 +1,91 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "reliability_fusion/fusion_parameters.h"
+
+using reliability_fusion::FusionParameters;
+
+namespace
+{
+// Expects validate() to throw and its message to name the parameter and the allowed range.
+void expectError(const std::function<void(FusionParameters&)>& change, const std::string& name,
+                 const std::string& range)
+{
+  FusionParameters p;
+  change(p);
+  try
+  {
+    p.validate();
+    ADD_FAILURE() << name << ": bad value accepted";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(name + " = ", 0), 0u) << what;
+    EXPECT_NE(what.find(range), std::string::npos) << what;
+  }
+}
+}  // namespace
+
+TEST(FusionParameters, DefaultsAreTheThesisDefaults)
+{
+  FusionParameters p;
+  EXPECT_NO_THROW(p.validate());
+  EXPECT_EQ(p.window, 5u);
+  EXPECT_DOUBLE_EQ(p.prior_mean, 0.5);
+  EXPECT_DOUBLE_EQ(p.prior_std, 0.05);
+  EXPECT_DOUBLE_EQ(p.epsilon, 1e-6);
+  EXPECT_DOUBLE_EQ(p.process_noise, 0.0);
+  EXPECT_DOUBLE_EQ(p.threshold, 0.75);
+  EXPECT_DOUBLE_EQ(p.slow_threshold, 0.3);
+  EXPECT_DOUBLE_EQ(p.brake_threshold, 0.7);
+}
+
+TEST(FusionParameters, EveryBadValueNamesItsParameterAndRange)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  expectError([](FusionParameters& p) { p.window = 1; }, "window", ">= 2");
+  expectError([](FusionParameters& p) { p.window = 0; }, "window", ">= 2");
+  expectError([](FusionParameters& p) { p.prior_mean = -0.1; }, "prior_mean", "in [0, 1]");
+  expectError([](FusionParameters& p) { p.prior_mean = 1.5; }, "prior_mean", "in [0, 1]");
+  expectError([&](FusionParameters& p) { p.prior_mean = nan; }, "prior_mean", "in [0, 1]");
+  expectError([](FusionParameters& p) { p.prior_std = 0.0; }, "prior_std", "> 0");
+  expectError([](FusionParameters& p) { p.prior_std = -0.05; }, "prior_std", "> 0");
+  expectError([&](FusionParameters& p) { p.prior_std = inf; }, "prior_std", "> 0");
+  expectError([](FusionParameters& p) { p.epsilon = 0.0; }, "epsilon", "> 0");
+  expectError([&](FusionParameters& p) { p.epsilon = nan; }, "epsilon", "> 0");
+  expectError([](FusionParameters& p) { p.process_noise = -1e-9; }, "process_noise", ">= 0");
+  expectError([&](FusionParameters& p) { p.process_noise = inf; }, "process_noise", ">= 0");
+  expectError([](FusionParameters& p) { p.threshold = 1.01; }, "threshold", "in [0, 1]");
+  expectError([](FusionParameters& p) { p.threshold = -0.01; }, "threshold", "in [0, 1]");
+  expectError([](FusionParameters& p) { p.slow_threshold = 2.0; }, "slow_threshold", "in [0, 1]");
+  expectError([](FusionParameters& p) { p.brake_threshold = -1.0; }, "brake_threshold", "in [0, 1]");
+  expectError(
+      [](FusionParameters& p) {
+        p.slow_threshold = 0.8;
+        p.brake_threshold = 0.5;
+      },
+      "brake_threshold", "in [slow_threshold, 1]");
+}
+
+TEST(FusionParameters, BoundaryValuesAreAccepted)
+{
+  FusionParameters p;
+  p.window = 2;
+  p.prior_mean = 0.0;
+  p.threshold = 1.0;
+  p.slow_threshold = 0.0;
+  p.brake_threshold = 0.0;
+  p.process_noise = 0.0;
+  EXPECT_NO_THROW(p.validate());
+  p.prior_mean = 1.0;
+  p.threshold = 0.0;
+  p.brake_threshold = 1.0;
+  EXPECT_NO_THROW(p.validate());
+}
