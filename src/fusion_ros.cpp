@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <geometry_msgs/PointStamped.h>
+#include <xmlrpcpp/XmlRpcException.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include "reliability_fusion/position_fusion.h"
@@ -19,13 +20,26 @@ namespace
 std::string describe(const XmlRpc::XmlRpcValue& v)
 {
   XmlRpc::XmlRpcValue copy = v;
-  std::string s = copy.toXml();
-  // toXml() wraps the value in <value>...</value>; keep it short and readable.
-  if (copy.getType() == XmlRpc::XmlRpcValue::TypeString)
+  switch (copy.getType())
   {
-    return "'" + static_cast<std::string>(copy) + "'";
+    case XmlRpc::XmlRpcValue::TypeString:
+      return "'" + static_cast<std::string>(copy) + "'";
+    case XmlRpc::XmlRpcValue::TypeArray:
+    {
+      std::string s = "[";
+      for (int i = 0; i < copy.size(); ++i)
+      {
+        s += (i ? ", " : "") + describe(copy[i]);
+      }
+      return s + "]";
+    }
+    default:
+    {
+      std::ostringstream out;
+      copy.write(out);
+      return out.str();
+    }
   }
-  return s;
 }
 
 bool readNumber(const ros::NodeHandle& pnh, const std::string& name, double& value, const std::string& range)
@@ -165,7 +179,16 @@ FusionRosParameters FusionRosParameters::fromParameterServer(const ros::NodeHand
   }
   catch (const std::invalid_argument& e)
   {
-    throw std::invalid_argument(std::string("~") + e.what());
+    // "NAME = V is out of range: NAME must be R" -> the same with ROS private names (~NAME)
+    std::string message = e.what();
+    const std::string name = message.substr(0, message.find(" = "));
+    const std::string must = ": " + name + " must";
+    const auto at = message.find(must);
+    if (at != std::string::npos)
+    {
+      message.replace(at, must.size(), ": ~" + name + " must");
+    }
+    throw std::invalid_argument("~" + message);
   }
 
   readDouble(pnh, "rate", p.rate, "in (0, 1000]");
@@ -219,7 +242,14 @@ FusionRos::~FusionRos()
 
 void FusionRos::initialize()
 {
-  parameters_ = FusionRosParameters::fromParameterServer(pnh_);
+  try
+  {
+    parameters_ = FusionRosParameters::fromParameterServer(pnh_);
+  }
+  catch (const XmlRpc::XmlRpcException& e)
+  {
+    throw std::invalid_argument("a parameter of " + pnh_.getNamespace() + " has an unusable type: " + e.getMessage());
+  }
   core_.reset(new FusionCore(parameters_.fusion, parameters_.modalities));
 
   tf_buffer_.reset(new tf2_ros::Buffer());

@@ -21,7 +21,7 @@ private:
     }
     catch (const std::exception& e)
     {
-      NODELET_FATAL("refusing to start: %s", e.what());
+      NODELET_FATAL("%s: refusing to start: %s", getName().c_str(), e.what());
       fusion_.reset();
       throw;  // the manager reports "Failed to initialize nodelet NAME: <message>" and unloads it
     }
