@@ -13,13 +13,13 @@ namespace reliability_fusion
 /// Each add() is O(1): the samples live in a ring buffer and the mean and the sum of
 /// squared deviations (M2) are updated incrementally (Welford's update, extended to the
 /// sample that leaves a full window). Every `resum_interval` additions both are recomputed
-/// from the buffer (a two-pass sum), which bounds rounding drift at an amortised O(1) cost.
+/// from the buffer (one pass, shifted by the running mean), which bounds rounding drift at an amortised O(1) cost.
 class WindowedStatistics
 {
 public:
   /// @param window  W >= 2 (std::invalid_argument otherwise)
   /// @param epsilon eps > 0 added to the variance (std::invalid_argument otherwise)
-  /// @param resum_interval additions between exact recomputations; 0 = max(W, 1024)
+  /// @param resum_interval additions between exact recomputations; 0 = max(4 W, 4096)
   WindowedStatistics(std::size_t window, double epsilon, std::size_t resum_interval = 0);
 
   /// Adds a sample (the caller has already checked it is finite and clamped it).

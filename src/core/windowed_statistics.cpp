@@ -12,7 +12,7 @@ namespace
 {
 std::size_t defaultResumInterval(std::size_t window)
 {
-  return std::max<std::size_t>(window, 1024);
+  return std::max<std::size_t>(4 * window, 4096);
 }
 }  // namespace
 
@@ -78,31 +78,29 @@ void WindowedStatistics::resum()
     m2_ = 0.0;
     return;
   }
-  // The samples occupy [head_, head_ + count_) modulo capacity_: at most two contiguous runs.
+  // One pass over the samples, shifted by the running mean (close to the true mean, so the
+  // shifted sums do not cancel). The samples occupy [head_, head_ + count_) modulo capacity_:
+  // at most two contiguous runs.
+  const double shift = mean_;
   const std::size_t first_end = std::min(head_ + count_, capacity_);
   const std::size_t wrapped = head_ + count_ - first_end;
   double sum = 0.0;
+  double sum_sq = 0.0;
   for (std::size_t i = head_; i < first_end; ++i)
   {
-    sum += buffer_[i];
+    const double d = buffer_[i] - shift;
+    sum += d;
+    sum_sq += d * d;
   }
   for (std::size_t i = 0; i < wrapped; ++i)
   {
-    sum += buffer_[i];
+    const double d = buffer_[i] - shift;
+    sum += d;
+    sum_sq += d * d;
   }
-  mean_ = sum / static_cast<double>(count_);
-  double m2 = 0.0;
-  for (std::size_t i = head_; i < first_end; ++i)
-  {
-    const double d = buffer_[i] - mean_;
-    m2 += d * d;
-  }
-  for (std::size_t i = 0; i < wrapped; ++i)
-  {
-    const double d = buffer_[i] - mean_;
-    m2 += d * d;
-  }
-  m2_ = m2;
+  const double n = static_cast<double>(count_);
+  mean_ = shift + sum / n;
+  m2_ = std::max(0.0, sum_sq - sum * sum / n);
 }
 
 void WindowedStatistics::clear()
