@@ -14,6 +14,7 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib std_msgs geometry_msgs diagnostic_msgs diagnostic_updater
   dynamic_reconfigure tf2 tf2_ros tf2_geometry_msgs message_generation)
 find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc objdetect dnn imgcodecs videoio)
 
 add_message_files(FILES ModalityScore.msg ModalityState.msg FusedScore.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
@@ -21,7 +22,7 @@ generate_dynamic_reconfigure_options(cfg/Fusion.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES reliability_fusion_core reliability_fusion_ros
+  LIBRARIES reliability_fusion_core reliability_fusion_camera reliability_fusion_ros
   CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs diagnostic_updater dynamic_reconfigure tf2_ros
                  message_runtime
   DEPENDS EIGEN3)
@@ -38,6 +39,21 @@ add_library(reliability_fusion_core
   src/core/replay.cpp)
 target_include_directories(reliability_fusion_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
 target_compile_options(reliability_fusion_core PRIVATE ${RF_WARNINGS})
+
+# ---- ROS-free camera scorer: OpenCV only -------------------------------------------------------
+add_library(reliability_fusion_camera
+  src/camera/person_detector.cpp
+  src/camera/person_tracker.cpp
+  src/camera/camera_scorer.cpp
+  src/camera/score_video.cpp
+  src/core/fusion_parameters.cpp)
+target_include_directories(reliability_fusion_camera SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(reliability_fusion_camera ${OpenCV_LIBS})
+target_compile_options(reliability_fusion_camera PRIVATE ${RF_WARNINGS} -Wno-deprecated-copy)
+
+add_executable(score_video src/tools/score_video_main.cpp)
+target_link_libraries(score_video reliability_fusion_camera)
+target_compile_options(score_video PRIVATE ${RF_WARNINGS})
 
 add_executable(replay src/tools/replay_main.cpp)
 target_link_libraries(replay reliability_fusion_core)
@@ -62,11 +78,15 @@ add_executable(fusion_benchmark bench/fusion_benchmark.cpp)
 target_link_libraries(fusion_benchmark reliability_fusion_core)
 target_compile_options(fusion_benchmark PRIVATE ${RF_WARNINGS})
 
-install(TARGETS reliability_fusion_core reliability_fusion_ros reliability_fusion_nodelets
+add_executable(camera_benchmark bench/camera_benchmark.cpp)
+target_link_libraries(camera_benchmark reliability_fusion_camera)
+target_compile_options(camera_benchmark PRIVATE ${RF_WARNINGS})
+
+install(TARGETS reliability_fusion_core reliability_fusion_camera reliability_fusion_ros reliability_fusion_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS replay fusion_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS replay score_video fusion_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -89,7 +109,12 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_replay replay)
   target_compile_definitions(test_replay PRIVATE
     REPLAY_EXECUTABLE="$<TARGET_FILE:replay>" TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
-  foreach(t test_windowed_statistics test_fusion_parameters test_fusion_core test_position_fusion test_replay)
+  foreach(t test_person_detector test_person_tracker test_camera_scorer)
+    catkin_add_gtest(${t} test/${t}.cpp)
+    target_link_libraries(${t} reliability_fusion_camera)
+  endforeach()
+  foreach(t test_windowed_statistics test_fusion_parameters test_fusion_core test_position_fusion test_replay
+            test_person_detector test_person_tracker test_camera_scorer)
     target_compile_options(${t} PRIVATE ${RF_WARNINGS})
     target_link_libraries(${t} gtest_main)
   endforeach()

@@ -1,0 +1,107 @@
+// Camera scorer vs plain full-frame HOG (OpenCV's sample settings) on the same frames of
+// vtest.avi, both on one core (cv::setNumThreads(1)), measured in the same run.
+// Prints frames per second, the speed-up, and how often the scorer finds the person that
+// full-frame HOG + the same tracker follows. Run: scripts/bench
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/objdetect.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "reliability_fusion/camera/camera_scorer.h"
+
+using namespace reliability_fusion;
+
+int main(int argc, char** argv)
+{
+  const std::string path = argc > 1 ? argv[1] : "/usr/share/doc/opencv-doc/examples/data/vtest.avi";
+  const int limit = argc > 2 ? std::atoi(argv[2]) : 400;
+  cv::setNumThreads(1);
+  cv::VideoCapture video(path);
+  std::vector<cv::Mat> frames;
+  cv::Mat f;
+  while (static_cast<int>(frames.size()) < limit && video.read(f))
+    frames.push_back(f.clone());
+  if (frames.empty())
+  {
+    std::fprintf(stderr, "camera_benchmark: cannot read %s\n", path.c_str());
+    return 2;
+  }
+  using clock = std::chrono::steady_clock;
+
+  // Baseline: full-frame HOG as in OpenCV's peopledetect sample, every frame, full size.
+  cv::HOGDescriptor hog;
+  hog.setSVMDetector(cv::HOGDescriptor::getDefaultPeopleDetector());
+  PersonTracker baseline_tracker;
+  std::vector<TrackUpdate> baseline;
+  std::vector<std::vector<Detection>> baseline_detections;
+  auto t0 = clock::now();
+  for (const auto& frame : frames)
+  {
+    std::vector<cv::Rect> found;
+    std::vector<double> weights;
+    hog.detectMultiScale(frame, found, weights, 0, cv::Size(8, 8), cv::Size(), 1.05, 2, false);
+    std::vector<Detection> d;
+    for (std::size_t i = 0; i < found.size(); ++i)
+    {
+      cv::Rect2d r(found[i]);
+      r.x += r.width * 0.1;
+      r.width *= 0.8;
+      r.y += r.height * 0.07;
+      r.height *= 0.8;
+      d.push_back({ r, logisticScore(weights[i], 3.0, 0.5), weights[i], "hog" });
+    }
+    baseline.push_back(baseline_tracker.update(d, {}, frame.size()));
+    baseline_detections.push_back(d);
+  }
+  const double baseline_s = std::chrono::duration<double>(clock::now() - t0).count();
+
+  CameraScorerParameters p;
+  std::printf("camera scorer benchmark: %zu frames of %s (%dx%d), one core\n", frames.size(), path.c_str(),
+              frames[0].cols, frames[0].rows);
+  std::printf("%-34s %10s %10s %9s %12s %14s\n", "configuration", "ms/frame", "fps", "speed-up", "detected",
+              "agreement");
+  std::printf("%-34s %10.1f %10.1f %8.1fx %7zu/%-4zu %14s\n", "full-frame HOG (OpenCV sample)",
+              1e3 * baseline_s / frames.size(), frames.size() / baseline_s, 1.0,
+              static_cast<std::size_t>(std::count_if(baseline.begin(), baseline.end(),
+                                                     [](const TrackUpdate& u) { return u.detected; })),
+              frames.size(), "-");
+  const char* configurations[] = { "hog", "hog,upperbody,face", "hog,hog_daimler,upperbody,face" };
+  for (const std::string detectors : configurations)
+  {
+    p.detectors = detectors;
+    CameraScorer scorer(p);
+    std::vector<CameraScore> scores;
+    t0 = clock::now();
+    for (const auto& frame : frames)
+      scores.push_back(scorer.process(frame));
+    const double s = std::chrono::duration<double>(clock::now() - t0).count();
+    std::size_t both = 0, reference = 0, detected = 0;
+    for (std::size_t i = 0; i < frames.size(); ++i)
+    {
+      detected += scores[i].detected ? 1 : 0;
+      // Does full-frame HOG find the person the scorer tracks (its box, or its prediction)?
+      bool hog_finds_it = false;
+      for (const auto& d : baseline_detections[i])
+        hog_finds_it = hog_finds_it || (scores[i].track_id != 0 && iou(d.box, scores[i].box) >= 0.3);
+      if (!hog_finds_it)
+        continue;
+      ++reference;
+      both += scores[i].detected ? 1 : 0;
+    }
+    char agreement[64];
+    std::snprintf(agreement, sizeof(agreement), "%zu/%zu (%.1f%%)", both, reference,
+                  reference ? 100.0 * both / reference : 0.0);
+    std::printf("%-34s %10.1f %10.1f %8.1fx %7zu/%-4zu %14s   full scans %llu\n", ("scorer " + detectors).c_str(),
+                1e3 * s / frames.size(), frames.size() / s, baseline_s / s, detected, frames.size(), agreement,
+                static_cast<unsigned long long>(scorer.fullScans()));
+  }
+  std::printf("agreement: frames where the scorer finds its tracked person, of the frames where full-frame HOG\n"
+              "finds that person (a full-frame HOG box overlaps the tracked box by IoU >= 0.3).\n");
+  return 0;
+}

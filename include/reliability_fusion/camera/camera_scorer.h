@@ -1,0 +1,82 @@
+// The camera modality (issue 4): detector ensemble + tracker + region-of-interest search.
+// ROS-free: OpenCV only.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "reliability_fusion/camera/person_detector.h"
+#include "reliability_fusion/camera/person_tracker.h"
+
+namespace reliability_fusion
+{
+
+struct CameraScorerParameters
+{
+  /// Ensemble members, comma-separated, from: hog, hog_daimler, upperbody, face, dnn.
+  std::string detectors = "hog,upperbody,face";
+  int max_width = 800;            ///< frames wider than this are downscaled before detection (0: never)
+  int full_scan_every = 10;       ///< scan the whole frame every N frames (and whenever the track is lost)
+  double roi_margin = 0.5;        ///< search region = predicted box grown by this fraction on each side
+  double close_height = 0.4;      ///< a tracked box at least this fraction of the frame height is close:
+                                  ///< the region search runs the close-people members (cascades) only then
+  double nms_iou = 0.4;
+  HogParameters hog;
+  HogParameters hog_daimler;      ///< .daimler is forced on
+  CascadeParameters upperbody;
+  CascadeParameters face;         ///< frontal face cascade, box extended to a body
+  DnnParameters dnn;
+  TrackerParameters tracker;
+
+  CameraScorerParameters();
+  /// Throws std::invalid_argument naming the first bad parameter and its range.
+  void validate() const;
+};
+
+struct CameraScore
+{
+  bool detected = false;
+  double score = 0.0;             ///< in [0, 1]; 0 when not detected
+  std::uint32_t track_id = 0;
+  cv::Rect2d box;                 ///< tracked person in input-image pixels (prediction while coasting)
+  bool full_scan = false;         ///< this frame was scanned whole
+  std::vector<Detection> detections;  ///< all merged detections, input-image pixels
+};
+
+/// Where an 8-bit BGR (or mono) cv::Mat comes from a raw image buffer.
+/// Accepted encodings: bgr8, rgb8, bgra8, rgba8, mono8, mono16. Throws std::invalid_argument
+/// with a clear message on an unknown encoding, an empty image or a data size that does not
+/// match height x step (step >= width x bytes per pixel).
+cv::Mat imageToBgr(const std::string& encoding, int width, int height, std::size_t step, const std::uint8_t* data,
+                   std::size_t size, bool* copied = nullptr);
+
+class CameraScorer
+{
+public:
+  explicit CameraScorer(const CameraScorerParameters& parameters);
+
+  /// Scores the tracked person in one frame (BGR or mono 8-bit). `target`: where the person
+  /// tracked by another sensor projects into this image (pixels), if known.
+  CameraScore process(const cv::Mat& image, const std::optional<cv::Point2d>& target = {});
+
+  void reset();
+  const CameraScorerParameters& parameters() const { return parameters_; }
+  std::uint64_t frames() const { return frames_; }
+  std::uint64_t fullScans() const { return full_scans_; }
+
+private:
+  CameraScorerParameters parameters_;
+  EnsembleDetector ensemble_;
+  PersonTracker tracker_;
+  std::uint64_t frames_ = 0;
+  std::uint64_t full_scans_ = 0;
+  int since_full_scan_ = 0;
+  cv::Size min_size_{ 0, 0 };
+};
+
+}  // namespace reliability_fusion

@@ -1,0 +1,28 @@
+// The `score_video` tool: the camera scorer on a video or a list of images, one CSV row per frame.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "reliability_fusion/camera/camera_scorer.h"
+
+namespace reliability_fusion
+{
+
+struct ScoreVideoOptions
+{
+  CameraScorerParameters scorer;
+  std::vector<std::string> inputs;  ///< one video file, or image files in order
+  long max_frames = -1;             ///< -1: all
+  bool help = false;
+};
+
+/// Parses the options (the camera scorer nodelet's parameters, as --name VALUE). Throws
+/// std::invalid_argument with a one-line message.
+ScoreVideoOptions parseScoreVideoArguments(const std::vector<std::string>& args);
+std::string scoreVideoUsage();
+/// Returns the exit status (0 ok, 2 bad usage or unreadable input).
+int scoreVideoMain(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace reliability_fusion

@@ -1,0 +1,126 @@
+#!/usr/bin/python3
+"""Score-transition figures like the thesis' Figures 5-8 from the traces of `evaluate --traces DIR`.
+
+Usage: /usr/bin/python3 scripts/plot_evaluation.py TRACES_DIR OUT_DIR
+
+Reads TRACES_DIR/index.csv and the per-configuration CSVs (frame,modality1,simulated,truth,fused,
+fused_q,average,max; empty = missing) and writes four PNGs to OUT_DIR:
+  fig5_pattern1.png    pattern 1, theta 0.75, prior (0.5, 0.05), W 5: six conditions
+  fig6_pattern2.png    pattern 2, same parameters: six conditions
+  fig7_thresholds.png  theta 0.65 / 0.75 / 0.85 for two conditions
+  fig8_windows.png     W 5 / 10 for two conditions
+Colours as in the thesis: simulated modality blue, modality 1 orange, average green, max dotted red,
+the method (q = 0) solid red; the method with process noise dashed purple. Yellow: phases where the
+simulated modality is unreliable (sigma = h). Green strip under the axis: ground-truth positive frames.
+Uses Debian's matplotlib (run with /usr/bin/python3).
+"""
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+PHASE = 140
+
+
+def load_index(directory):
+    with open(os.path.join(directory, "index.csv")) as f:
+        return list(csv.DictReader(f))
+
+
+def find(index, pattern, means, stds, theta, window, prior):
+    for row in index:
+        if (int(row["pattern"]) == pattern and row["mu_s"] == means and row["sigma_s"] == stds
+                and math.isclose(float(row["theta"]), theta) and int(row["window"]) == window
+                and math.isclose(float(row["prior_mean"]), prior)):
+            return row
+    raise SystemExit("plot_evaluation: no trace for p=%d %s/%s theta=%.2f W=%d prior=%.2f (run evaluate "
+                     "with the full grid)" % (pattern, means, stds, theta, window, prior))
+
+
+def load_trace(directory, row):
+    columns = {}
+    with open(os.path.join(directory, row["file"])) as f:
+        for r in csv.DictReader(f):
+            for k, v in r.items():
+                columns.setdefault(k, []).append(float(v) if v != "" else math.nan)
+    return columns
+
+
+def panel(ax, directory, row, letter):
+    t = load_trace(directory, row)
+    frames = t["frame"]
+    theta = float(row["theta"])
+    for k, s in enumerate(row["sigma_s"]):
+        if s == "h":
+            ax.axvspan(k * PHASE, (k + 1) * PHASE, color="gold", alpha=0.25, lw=0)
+    for k in range(1, 4):
+        ax.axvline(k * PHASE, color="0.75", lw=0.6)
+    positive = [f for f, v in zip(frames, t["truth"]) if v == 1]
+    ax.vlines(positive, -0.07, -0.02, color="tab:green", lw=0.8, alpha=0.6)
+    ax.plot(frames, t["simulated"], color="tab:blue", lw=0.7, label="simulated modality")
+    ax.plot(frames, t["modality1"], color="tab:orange", lw=0.9, label="modality 1 (RGB-like)")
+    ax.plot(frames, t["average"], color="tab:green", lw=0.8, label="average")
+    ax.plot(frames, t["max"], color="red", lw=0.8, ls=":", label="max")
+    ax.plot(frames, t["fused"], color="red", lw=1.6, label="ours (q = 0)")
+    ax.plot(frames, t["fused_q"], color="purple", lw=1.2, ls="--", label="ours (q = %s)" % row["process_noise"])
+    ax.axhline(theta, color="black", lw=0.8, ls="--", label="threshold")
+    ax.set_xlim(0, len(frames) - 1)
+    ax.set_ylim(-0.08, 1.05)
+    ax.set_title("(%s) p = %s, mu_s = %s, sigma_s = %s, theta = %.2f, W = %s, mu_p = %s"
+                 % (letter, row["pattern"], row["mu_s"], row["sigma_s"], theta, row["window"],
+                    row["prior_mean"].rstrip("0").rstrip(".")), fontsize=8)
+    ax.tick_params(labelsize=7)
+    ax.set_xlabel("frame", fontsize=7)
+    ax.set_ylabel("score", fontsize=7)
+
+
+def figure(directory, rows, columns, title, path):
+    nrows = (len(rows) + columns - 1) // columns
+    fig, axes = plt.subplots(nrows, columns, figsize=(5.2 * columns, 2.5 * nrows + 0.7), squeeze=False)
+    for i, row in enumerate(rows):
+        panel(axes[i // columns][i % columns], directory, row, "abcdefgh"[i])
+    for j in range(len(rows), nrows * columns):
+        axes[j // columns][j % columns].axis("off")
+    height = 2.5 * nrows + 0.7
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.suptitle(title, fontsize=9, y=1 - 0.08 / height, va="top")
+    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 1 - 0.3 / height), ncol=7, fontsize=7,
+               frameon=False)
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.55 / height))
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    print("plot_evaluation: wrote %s" % path)
+
+
+def main():
+    if len(sys.argv) != 3:
+        raise SystemExit(__doc__)
+    directory, out = sys.argv[1], sys.argv[2]
+    os.makedirs(out, exist_ok=True)
+    index = load_index(directory)
+    base = dict(theta=0.75, window=5, prior=0.5)
+    conditions = [("mhhh", "hhhh"), ("mhhh", "mmmm"), ("lmhh", "hmmm"), ("lmhh", "hmll"), ("llhh", "hhll"),
+                  ("llll", "hhhh")]
+    figure(directory, [find(index, 1, m, s, **base) for m, s in conditions], 2,
+           "Pattern 1 (theta = 0.75, prior (0.5, 0.05), W = 5), first seed", os.path.join(out, "fig5_pattern1.png"))
+    conditions2 = [("mhhh", "hhhh"), ("mhhh", "mlll"), ("lmhh", "hmmm"), ("lmhh", "hmll"), ("llhh", "hhll"),
+                   ("llmm", "mmmm")]
+    figure(directory, [find(index, 2, m, s, **base) for m, s in conditions2], 2,
+           "Pattern 2 (theta = 0.75, prior (0.5, 0.05), W = 5), first seed", os.path.join(out, "fig6_pattern2.png"))
+    rows = [find(index, 2, "lmhh", "hmll", theta, 5, 0.5) for theta in (0.65, 0.75, 0.85)]
+    rows += [find(index, 1, "llhh", "hhll", theta, 5, 0.5) for theta in (0.65, 0.75, 0.85)]
+    figure(directory, rows, 3, "Thresholds 0.65 / 0.75 / 0.85 (prior (0.5, 0.05), W = 5), first seed",
+           os.path.join(out, "fig7_thresholds.png"))
+    rows = [find(index, 1, "lmhh", "hmmm", 0.75, w, 0.5) for w in (5, 10)]
+    rows += [find(index, 1, "llhh", "hhll", 0.75, w, 0.5) for w in (5, 10)]
+    figure(directory, rows, 2, "Windows W = 5 / 10 (theta = 0.75, prior (0.5, 0.05)), first seed",
+           os.path.join(out, "fig8_windows.png"))
+
+
+if __name__ == "__main__":
+    main()

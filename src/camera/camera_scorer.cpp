@@ -1,0 +1,269 @@
+#include "reliability_fusion/camera/camera_scorer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+#include "reliability_fusion/fusion_parameters.h"
+
+namespace reliability_fusion
+{
+
+CameraScorerParameters::CameraScorerParameters()
+{
+  hog_daimler.daimler = true;
+  hog_daimler.offset = 1.0;  // Daimler margins run higher than the default detector's
+  face.name = "face";
+  face.file = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
+  face.min_size = 20;
+  face.min_neighbors = 4;
+  face.body_width_ratio = 2.5;
+  face.body_height_ratio = 7.5;
+  face.offset = 6.0;
+  face.max_size_ratio = 0.25;
+  upperbody.scale = 1.05;  // upper bodies in odd poses need the finer pyramid; faces do not
+}
+
+namespace
+{
+std::vector<std::string> splitList(const std::string& s)
+{
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+  {
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (!item.empty())
+      out.push_back(item);
+  }
+  return out;
+}
+}  // namespace
+
+void CameraScorerParameters::validate() const
+{
+  const auto members = splitList(detectors);
+  if (members.empty())
+  {
+    throw std::invalid_argument(parameterError("detectors", "'" + detectors + "'",
+                                               "a comma-separated list of hog, hog_daimler, upperbody, face, dnn"));
+  }
+  for (const auto& m : members)
+  {
+    if (m != "hog" && m != "hog_daimler" && m != "upperbody" && m != "face" && m != "dnn")
+    {
+      throw std::invalid_argument(parameterError("detectors", "'" + detectors + "'",
+                                                 "a comma-separated list of hog, hog_daimler, upperbody, face, dnn"));
+    }
+  }
+  if (max_width != 0 && max_width < 64)
+    throw std::invalid_argument(parameterError("max_width", std::to_string(max_width), "0 (no limit) or >= 64 px"));
+  if (full_scan_every < 1)
+    throw std::invalid_argument(parameterError("full_scan_every", std::to_string(full_scan_every), "an integer >= 1"));
+  if (!(roi_margin >= 0.0 && roi_margin <= 5.0))
+    throw std::invalid_argument(parameterError("roi_margin", roi_margin, "in [0, 5]"));
+  if (!(close_height >= 0.0 && close_height <= 1.0))
+    throw std::invalid_argument(parameterError("close_height", close_height, "in [0, 1]"));
+  if (!(nms_iou > 0.0 && nms_iou <= 1.0))
+    throw std::invalid_argument(parameterError("nms_iou", nms_iou, "in (0, 1]"));
+  if (tracker.lost_frames < 0)
+    throw std::invalid_argument(parameterError("lost_frames", std::to_string(tracker.lost_frames), "an integer >= 0"));
+  if (!(tracker.iou_gate > 0.0 && tracker.iou_gate <= 1.0))
+    throw std::invalid_argument(parameterError("iou_gate", tracker.iou_gate, "in (0, 1]"));
+  if (!(tracker.start_score >= 0.0 && tracker.start_score <= 1.0))
+    throw std::invalid_argument(parameterError("start_score", tracker.start_score, "in [0, 1]"));
+  for (const HogParameters* h : { &hog, &hog_daimler })
+  {
+    if (!(h->scale > 1.0 && h->scale <= 2.0))
+      throw std::invalid_argument(parameterError("hog_scale", h->scale, "in (1, 2]"));
+    if (!(h->gain > 0.0))
+      throw std::invalid_argument(parameterError("hog_gain", h->gain, "> 0"));
+    if (h->stride < 1 || h->stride > 64)
+      throw std::invalid_argument(parameterError("hog_stride", std::to_string(h->stride), "in [1, 64]"));
+  }
+  if (!(upperbody.gain > 0.0))
+    throw std::invalid_argument(parameterError("cascade_gain", upperbody.gain, "> 0"));
+  if (!(upperbody.scale > 1.0 && upperbody.scale <= 2.0))
+    throw std::invalid_argument(parameterError("cascade_scale", upperbody.scale, "in (1, 2]"));
+  if (!(dnn.confidence_floor >= 0.0 && dnn.confidence_floor <= 1.0))
+    throw std::invalid_argument(parameterError("dnn_confidence_floor", dnn.confidence_floor, "in [0, 1]"));
+}
+
+cv::Mat imageToBgr(const std::string& encoding, int width, int height, std::size_t step, const std::uint8_t* data,
+                   std::size_t size, bool* copied)
+{
+  int type = -1, code = -1, bytes = 0;
+  if (encoding == "bgr8")
+  {
+    type = CV_8UC3;
+    bytes = 3;
+  }
+  else if (encoding == "rgb8")
+  {
+    type = CV_8UC3;
+    bytes = 3;
+    code = cv::COLOR_RGB2BGR;
+  }
+  else if (encoding == "bgra8")
+  {
+    type = CV_8UC4;
+    bytes = 4;
+    code = cv::COLOR_BGRA2BGR;
+  }
+  else if (encoding == "rgba8")
+  {
+    type = CV_8UC4;
+    bytes = 4;
+    code = cv::COLOR_RGBA2BGR;
+  }
+  else if (encoding == "mono8")
+  {
+    type = CV_8UC1;
+    bytes = 1;
+    code = cv::COLOR_GRAY2BGR;
+  }
+  else if (encoding == "mono16")
+  {
+    type = CV_16UC1;
+    bytes = 2;
+  }
+  else
+  {
+    throw std::invalid_argument("unsupported encoding '" + encoding +
+                                "' (accepted: bgr8, rgb8, bgra8, rgba8, mono8, mono16)");
+  }
+  if (width <= 0 || height <= 0)
+  {
+    throw std::invalid_argument("empty image (" + std::to_string(width) + "x" + std::to_string(height) + ")");
+  }
+  if (step < static_cast<std::size_t>(width) * bytes || size != step * static_cast<std::size_t>(height) || !data)
+  {
+    throw std::invalid_argument("malformed image: " + std::to_string(size) + " bytes of data for " +
+                                std::to_string(width) + "x" + std::to_string(height) + " " + encoding + " with step " +
+                                std::to_string(step) + " (expected step >= " +
+                                std::to_string(static_cast<std::size_t>(width) * bytes) + " and height x step = " +
+                                std::to_string(step * static_cast<std::size_t>(height)) + ")");
+  }
+  // A header on the caller's buffer: no copy for bgr8.
+  const cv::Mat wrapped(height, width, type, const_cast<std::uint8_t*>(data), step);
+  if (copied)
+    *copied = encoding != "bgr8";
+  if (encoding == "bgr8")
+  {
+    return wrapped;
+  }
+  cv::Mat out;
+  if (encoding == "mono16")
+  {
+    cv::Mat eight;
+    wrapped.convertTo(eight, CV_8U, 1.0 / 256.0);
+    cv::cvtColor(eight, out, cv::COLOR_GRAY2BGR);
+    return out;
+  }
+  cv::cvtColor(wrapped, out, code);
+  return out;
+}
+
+CameraScorer::CameraScorer(const CameraScorerParameters& parameters)
+  : parameters_(parameters), ensemble_(parameters.nms_iou), tracker_(parameters.tracker)
+{
+  parameters_.validate();
+  for (const auto& m : splitList(parameters_.detectors))
+  {
+    if (m == "hog")
+      ensemble_.add(std::make_unique<HogDetector>(parameters_.hog));
+    else if (m == "hog_daimler")
+    {
+      HogParameters d = parameters_.hog_daimler;
+      d.daimler = true;
+      ensemble_.add(std::make_unique<HogDetector>(d));
+    }
+    else if (m == "upperbody")
+      ensemble_.add(std::make_unique<CascadeDetector>(parameters_.upperbody));
+    else if (m == "face")
+      ensemble_.add(std::make_unique<CascadeDetector>(parameters_.face));
+    else if (m == "dnn")
+      ensemble_.add(std::make_unique<DnnDetector>(parameters_.dnn));
+  }
+  for (std::size_t i = 0; i < ensemble_.size(); ++i)
+  {
+    const cv::Size s = ensemble_.member(i).minimumSize();
+    min_size_.width = std::max(min_size_.width, s.width);
+    min_size_.height = std::max(min_size_.height, s.height);
+  }
+}
+
+void CameraScorer::reset()
+{
+  tracker_.reset();
+  since_full_scan_ = 0;
+}
+
+CameraScore CameraScorer::process(const cv::Mat& image, const std::optional<cv::Point2d>& target)
+{
+  CameraScore result;
+  ++frames_;
+  if (image.empty())
+  {
+    return result;
+  }
+  const double scale =
+      parameters_.max_width > 0 && image.cols > parameters_.max_width ? double(parameters_.max_width) / image.cols : 1.0;
+  cv::Mat small;
+  if (scale < 1.0)
+    cv::resize(image, small, cv::Size(), scale, scale, cv::INTER_AREA);
+  else
+    small = image;
+  std::optional<cv::Point2d> small_target;
+  if (target)
+    small_target = cv::Point2d(target->x * scale, target->y * scale);
+
+  const cv::Rect full(0, 0, small.cols, small.rows);
+  const auto prediction = tracker_.predicted();
+  bool full_scan = !prediction || since_full_scan_ + 1 >= parameters_.full_scan_every;
+  std::vector<Detection> detections;
+  if (!full_scan)
+  {
+    const cv::Rect2d& p = *prediction;
+    double w = p.width * (1.0 + 2.0 * parameters_.roi_margin);
+    double h = p.height * (1.0 + 2.0 * parameters_.roi_margin);
+    w = std::max(w, 1.25 * min_size_.width);
+    h = std::max(h, 1.25 * min_size_.height);
+    const cv::Point2d c(p.x + p.width / 2.0, p.y + p.height / 2.0);
+    const cv::Rect roi = cv::Rect(cvFloor(c.x - w / 2), cvFloor(c.y - h / 2), cvCeil(w), cvCeil(h)) & full;
+    detections = ensemble_.detect(small, roi, p.height < parameters_.close_height * small.rows);
+    // A miss in the region: the tracker coasts on its prediction; the whole frame is scanned
+    // at the next periodic scan, or as soon as the track is lost.
+  }
+  if (full_scan)
+  {
+    detections = ensemble_.detect(small, full);
+    since_full_scan_ = 0;
+    ++full_scans_;
+  }
+  else
+  {
+    ++since_full_scan_;
+  }
+  const TrackUpdate u = tracker_.update(detections, small_target, small.size());
+  const double inv = 1.0 / scale;
+  auto up = [inv](cv::Rect2d r) { return cv::Rect2d(r.x * inv, r.y * inv, r.width * inv, r.height * inv); };
+  result.detected = u.detected;
+  result.score = u.detected ? u.score : 0.0;
+  result.track_id = u.track_id;
+  result.box = up(u.box);
+  result.full_scan = full_scan;
+  for (auto& d : detections)
+  {
+    d.box = up(d.box);
+    result.detections.push_back(d);
+  }
+  return result;
+}
+
+}  // namespace reliability_fusion
