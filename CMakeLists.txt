@@ -6,13 +6,24 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
+
+  add_rostest_gtest(test_camera_scorer_interfaces test/camera_scorer.test test/test_camera_scorer_interfaces.cpp)
+  target_link_libraries(test_camera_scorer_interfaces ${catkin_LIBRARIES} ${OpenCV_LIBS})
+  add_dependencies(test_camera_scorer_interfaces ${PROJECT_NAME}_generate_messages_cpp reliability_fusion_nodelets
+                   camera_scorer_node)
+  add_rostest_gtest(test_camera_zero_copy test/camera_zero_copy.test test/test_camera_zero_copy.cpp)
+  target_link_libraries(test_camera_zero_copy reliability_fusion_camera_ros ${catkin_LIBRARIES})
+  foreach(t test_camera_scorer_interfaces test_camera_zero_copy)
+    target_compile_options(${t} PRIVATE ${RF_WARNINGS})
+  endforeach()
 endif()
 # Warnings for the project's own code; third-party headers are included as SYSTEM.
 set(RF_WARNINGS -Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib std_msgs geometry_msgs diagnostic_msgs diagnostic_updater
-  dynamic_reconfigure tf2 tf2_ros tf2_geometry_msgs message_generation)
+  dynamic_reconfigure tf2 tf2_ros tf2_geometry_msgs message_generation sensor_msgs image_transport
+  image_geometry cv_bridge)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc objdetect dnn imgcodecs videoio)
 
@@ -22,7 +33,7 @@ generate_dynamic_reconfigure_options(cfg/Fusion.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES reliability_fusion_core reliability_fusion_camera reliability_fusion_ros
+  LIBRARIES reliability_fusion_core reliability_fusion_camera reliability_fusion_ros reliability_fusion_camera_ros
   CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs diagnostic_updater dynamic_reconfigure tf2_ros
                  message_runtime
   DEPENDS EIGEN3)
@@ -65,9 +76,18 @@ add_dependencies(reliability_fusion_ros ${PROJECT_NAME}_generate_messages_cpp ${
 target_link_libraries(reliability_fusion_ros reliability_fusion_core ${catkin_LIBRARIES})
 target_compile_options(reliability_fusion_ros PRIVATE ${RF_WARNINGS})
 
-add_library(reliability_fusion_nodelets src/nodelets/fusion_nodelet.cpp)
-target_link_libraries(reliability_fusion_nodelets reliability_fusion_ros ${catkin_LIBRARIES})
+add_library(reliability_fusion_camera_ros src/camera_scorer_ros.cpp)
+add_dependencies(reliability_fusion_camera_ros ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(reliability_fusion_camera_ros reliability_fusion_camera ${catkin_LIBRARIES})
+target_compile_options(reliability_fusion_camera_ros PRIVATE ${RF_WARNINGS})
+
+add_library(reliability_fusion_nodelets src/nodelets/fusion_nodelet.cpp src/nodelets/camera_scorer_nodelet.cpp)
+target_link_libraries(reliability_fusion_nodelets reliability_fusion_ros reliability_fusion_camera_ros ${catkin_LIBRARIES})
 target_compile_options(reliability_fusion_nodelets PRIVATE ${RF_WARNINGS})
+
+add_executable(camera_scorer_node src/nodes/camera_scorer_node.cpp)
+target_link_libraries(camera_scorer_node reliability_fusion_camera_ros ${catkin_LIBRARIES})
+target_compile_options(camera_scorer_node PRIVATE ${RF_WARNINGS})
 
 add_executable(fusion_node src/nodes/fusion_node.cpp)
 target_link_libraries(fusion_node reliability_fusion_ros ${catkin_LIBRARIES})
@@ -82,11 +102,12 @@ add_executable(camera_benchmark bench/camera_benchmark.cpp)
 target_link_libraries(camera_benchmark reliability_fusion_camera)
 target_compile_options(camera_benchmark PRIVATE ${RF_WARNINGS})
 
-install(TARGETS reliability_fusion_core reliability_fusion_camera reliability_fusion_ros reliability_fusion_nodelets
+install(TARGETS reliability_fusion_core reliability_fusion_camera reliability_fusion_ros reliability_fusion_camera_ros
+  reliability_fusion_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS replay score_video fusion_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS replay score_video fusion_node camera_scorer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -126,4 +147,14 @@ if(CATKIN_ENABLE_TESTING)
                    fusion_node)
   target_compile_options(test_fusion_interfaces PRIVATE ${RF_WARNINGS})
   target_compile_definitions(test_fusion_interfaces PRIVATE FUSION_NODE_EXECUTABLE="$<TARGET_FILE:fusion_node>")
+
+  add_rostest_gtest(test_camera_scorer_interfaces test/camera_scorer.test test/test_camera_scorer_interfaces.cpp)
+  target_link_libraries(test_camera_scorer_interfaces ${catkin_LIBRARIES} ${OpenCV_LIBS})
+  add_dependencies(test_camera_scorer_interfaces ${PROJECT_NAME}_generate_messages_cpp reliability_fusion_nodelets
+                   camera_scorer_node)
+  add_rostest_gtest(test_camera_zero_copy test/camera_zero_copy.test test/test_camera_zero_copy.cpp)
+  target_link_libraries(test_camera_zero_copy reliability_fusion_camera_ros ${catkin_LIBRARIES})
+  foreach(t test_camera_scorer_interfaces test_camera_zero_copy)
+    target_compile_options(${t} PRIVATE ${RF_WARNINGS})
+  endforeach()
 endif()

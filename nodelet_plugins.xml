@@ -3,4 +3,8 @@
          base_class_type="nodelet::Nodelet">
     <description>Reliability-weighted fusion of ModalityScore topics into FusedScore.</description>
   </class>
+  <class name="reliability_fusion/CameraScorerNodelet" type="reliability_fusion::CameraScorerNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Scores the tracked person in a camera stream: sensor_msgs/Image in, ModalityScore out.</description>
+  </class>
 </library>

@@ -988,14 +988,13 @@ std::string consistencyText(const ThesisRow& r, std::size_t method, std::size_t 
   return "P = " + range;
 }
 
-void writeThesisReading(const Evaluation& ev, std::ostream& out)
+void writeThesisReading(std::ostream& out)
 {
   const std::size_t stable_from = 300;  // the thesis' RGB trace
   begin(out, "thesis_reading");
   out << "| # | p | mu_s: thesis.txt -> read | sigma_s | theta | mu_p, sigma_p | W: thesis.txt -> read | Garbled cells: "
          "thesis.txt -> read | Reading | P (spec) | Ours | Average | Max |\n";
   out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  (void)ev;
   for (const ThesisRow& r : thesisTable2())
   {
     std::string garbled;
@@ -1008,8 +1007,9 @@ void writeThesisReading(const Evaluation& ev, std::ostream& out)
       }
     }
     const std::size_t positives = r.readable ? truthPositives(r, stable_from) : 0;
-    out << "| " << r.number << " | " << (r.readable ? std::to_string(r.condition.pattern) : "?") << " | `"
-        << (r.raw_means.empty() ? " " : r.raw_means) << "` -> " << (r.readable ? r.condition.means : "?") << " | "
+    out << "| " << r.number << " | " << (r.readable ? std::to_string(r.condition.pattern) : "?") << " | "
+        << (r.raw_means.empty() ? std::string("(empty)") : "`" + r.raw_means + "`") << " -> "
+        << (r.readable ? r.condition.means : "?") << " | "
         << r.condition.stds << " | " << number(r.threshold, 2) << " | " << priorText(r.prior_mean, r.prior_std) << " | `"
         << r.raw_window << "` -> " << r.window << " | " << (garbled.empty() ? "-" : garbled) << " | " << r.reading << " | "
         << (r.readable ? std::to_string(positives) : "?");
@@ -1415,7 +1415,7 @@ void writeGrid(const Evaluation& ev, std::ostream& out)
 void writeMarkdown(const Evaluation& ev, std::ostream& out)
 {
   writeConfiguration(ev, out);
-  writeThesisReading(ev, out);
+  writeThesisReading(out);
   writeTable2(ev, out);
   writeTable2Q(ev, out);
   writeClaims(ev, out);

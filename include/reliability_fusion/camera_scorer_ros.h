@@ -1,0 +1,79 @@
+// ROS wrapper of CameraScorer: parameters, lazy image subscription, target association through
+// tf2 and image_geometry, ModalityScore and debug_image publishing, diagnostics.
+// Used unchanged by CameraScorerNodelet and camera_scorer_node.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <geometry_msgs/PointStamped.h>
+#include <image_geometry/pinhole_camera_model.h>
+#include <image_transport/image_transport.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "reliability_fusion/ModalityScore.h"
+#include "reliability_fusion/camera/camera_scorer.h"
+
+namespace reliability_fusion
+{
+
+class CameraScorerRos
+{
+public:
+  CameraScorerRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, const std::string& name);
+  ~CameraScorerRos();
+
+  /// Reads and validates the parameters (std::invalid_argument naming the parameter and its
+  /// range), then advertises; the image is subscribed while `score` or `debug_image` has a
+  /// subscriber.
+  void initialize();
+
+  /// The newest image received (for tests and diagnostics: inside one process it is the very
+  /// object the driver published).
+  sensor_msgs::ImageConstPtr lastImage() const;
+
+private:
+  void connectCallback();
+  void imageCallback(const sensor_msgs::ImageConstPtr& msg);
+  void processImage(const sensor_msgs::ImageConstPtr& msg);
+  void infoCallback(const sensor_msgs::CameraInfoConstPtr& msg);
+  void targetCallback(const geometry_msgs::PointStamped::ConstPtr& msg);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+  std::optional<cv::Point2d> projectTarget(const std_msgs::Header& image_header, const cv::Size& image_size);
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  std::string name_;
+  std::string modality_ = "camera";
+  double target_timeout_ = 0.5;
+  int queue_size_ = 1;  ///< image queue: 1 = always the newest frame (drop the rest)
+  CameraScorerParameters parameters_;
+  std::unique_ptr<CameraScorer> scorer_;
+  std::unique_ptr<image_transport::ImageTransport> it_;
+  image_transport::Subscriber image_sub_;
+  image_transport::Publisher debug_pub_;
+  ros::Publisher score_pub_;
+  ros::Subscriber info_sub_, target_sub_;
+  ros::WallTimer diagnostics_timer_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
+  image_geometry::PinholeCameraModel camera_model_;
+  bool have_camera_info_ = false;
+  geometry_msgs::PointStamped::ConstPtr target_;
+  sensor_msgs::ImageConstPtr last_image_;
+  mutable std::mutex mutex_;
+  std::mutex connect_mutex_;
+  // counters
+  std::uint64_t frames_ = 0, detected_frames_ = 0, bad_images_ = 0, tf_failures_ = 0, associated_ = 0;
+  std::string last_bad_image_;
+  double last_processing_ms_ = 0.0;
+};
+
+}  // namespace reliability_fusion

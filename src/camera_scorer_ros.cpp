@@ -1,0 +1,261 @@
+#include "reliability_fusion/camera_scorer_ros.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include <cv_bridge/cv_bridge.h>
+#include <opencv2/imgproc.hpp>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+
+#include "reliability_fusion/fusion_parameters.h"
+
+namespace reliability_fusion
+{
+
+namespace
+{
+template <typename T>
+void read(const ros::NodeHandle& pnh, const std::string& name, T& value, const std::string& range)
+{
+  if (!pnh.hasParam(name))
+    return;
+  if (!pnh.getParam(name, value))
+  {
+    std::string raw;
+    XmlRpc::XmlRpcValue v;
+    pnh.getParam(name, v);
+    throw std::invalid_argument(parameterError("~" + name, v.toXml(), range));
+  }
+}
+}  // namespace
+
+CameraScorerRos::CameraScorerRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, const std::string& name)
+  : nh_(nh), pnh_(pnh), name_(name)
+{
+}
+
+CameraScorerRos::~CameraScorerRos() = default;
+
+void CameraScorerRos::initialize()
+{
+  CameraScorerParameters& p = parameters_;
+  read(pnh_, "modality", modality_, "a non-empty string");
+  if (modality_.empty())
+    throw std::invalid_argument(parameterError("~modality", "''", "a non-empty string"));
+  read(pnh_, "detectors", p.detectors, "a comma-separated list of hog, hog_daimler, upperbody, face, dnn");
+  read(pnh_, "max_width", p.max_width, "an integer: 0 or >= 64");
+  read(pnh_, "full_scan_every", p.full_scan_every, "an integer >= 1");
+  read(pnh_, "roi_margin", p.roi_margin, "a number in [0, 5]");
+  read(pnh_, "close_height", p.close_height, "a number in [0, 1]");
+  read(pnh_, "nms_iou", p.nms_iou, "a number in (0, 1]");
+  read(pnh_, "lost_frames", p.tracker.lost_frames, "an integer >= 0");
+  read(pnh_, "iou_gate", p.tracker.iou_gate, "a number in (0, 1]");
+  read(pnh_, "start_score", p.tracker.start_score, "a number in [0, 1]");
+  read(pnh_, "hog_gain", p.hog.gain, "a number > 0");
+  read(pnh_, "hog_offset", p.hog.offset, "a number");
+  read(pnh_, "cascade_gain", p.upperbody.gain, "a number > 0");
+  read(pnh_, "cascade_offset", p.upperbody.offset, "a number");
+  read(pnh_, "upperbody_file", p.upperbody.file, "a path");
+  read(pnh_, "face_file", p.face.file, "a path");
+  read(pnh_, "dnn_model", p.dnn.model, "a path");
+  read(pnh_, "dnn_config", p.dnn.config, "a path");
+  read(pnh_, "dnn_width", p.dnn.input_width, "an integer >= 1");
+  read(pnh_, "dnn_height", p.dnn.input_height, "an integer >= 1");
+  read(pnh_, "dnn_class", p.dnn.person_class, "an integer >= 0");
+  read(pnh_, "dnn_scale", p.dnn.scale, "a number");
+  read(pnh_, "dnn_floor", p.dnn.confidence_floor, "a number in [0, 1]");
+  read(pnh_, "dnn_swap_rb", p.dnn.swap_rb, "true or false");
+  read(pnh_, "dnn_multiply_objectness", p.dnn.multiply_objectness, "true or false");
+  read(pnh_, "target_timeout", target_timeout_, "a number > 0");
+  read(pnh_, "queue_size", queue_size_, "an integer in [1, 1000]");
+  if (queue_size_ < 1 || queue_size_ > 1000)
+    throw std::invalid_argument(parameterError("~queue_size", std::to_string(queue_size_), "an integer in [1, 1000]"));
+  if (!(target_timeout_ > 0.0))
+    throw std::invalid_argument(parameterError("~target_timeout", target_timeout_, "> 0 s"));
+  try
+  {
+    scorer_ = std::make_unique<CameraScorer>(p);  // validates
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument(std::string("~") + e.what());
+  }
+
+  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh_);
+  it_ = std::make_unique<image_transport::ImageTransport>(nh_);
+  diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_, name_);
+  diagnostics_->setHardwareID("reliability_fusion");
+  diagnostics_->add("camera scorer", this, &CameraScorerRos::diagnose);
+  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) { diagnostics_->update(); });
+
+  std::lock_guard<std::mutex> lock(connect_mutex_);
+  auto connect = [this](const ros::SingleSubscriberPublisher&) { connectCallback(); };
+  auto connect_image = [this](const image_transport::SingleSubscriberPublisher&) { connectCallback(); };
+  score_pub_ = nh_.advertise<ModalityScore>("score", 10, connect, connect);
+  debug_pub_ = it_->advertise("debug_image", 1, connect_image, connect_image);
+  info_sub_ = nh_.subscribe<sensor_msgs::CameraInfo>("camera_info", 1,
+                                                     [this](const sensor_msgs::CameraInfoConstPtr& m) { infoCallback(m); });
+  target_sub_ = nh_.subscribe<geometry_msgs::PointStamped>(
+      "target", 1, [this](const geometry_msgs::PointStamped::ConstPtr& m) { targetCallback(m); });
+  ROS_INFO("%s: camera scorer (%s) on %s -> %s", name_.c_str(), p.detectors.c_str(),
+           nh_.resolveName("image").c_str(), score_pub_.getTopic().c_str());
+}
+
+void CameraScorerRos::connectCallback()
+{
+  std::lock_guard<std::mutex> lock(connect_mutex_);
+  const bool wanted = score_pub_.getNumSubscribers() > 0 || debug_pub_.getNumSubscribers() > 0;
+  if (wanted && !image_sub_)
+  {
+    image_transport::TransportHints hints("raw", ros::TransportHints(), pnh_);
+    image_sub_ = it_->subscribe("image", static_cast<uint32_t>(queue_size_), &CameraScorerRos::imageCallback, this,
+                                hints);
+  }
+  else if (!wanted && image_sub_)
+  {
+    image_sub_.shutdown();
+  }
+}
+
+void CameraScorerRos::infoCallback(const sensor_msgs::CameraInfoConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  have_camera_info_ = camera_model_.fromCameraInfo(msg) && msg->K[0] > 0.0;
+}
+
+void CameraScorerRos::targetCallback(const geometry_msgs::PointStamped::ConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  target_ = msg;
+}
+
+sensor_msgs::ImageConstPtr CameraScorerRos::lastImage() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return last_image_;
+}
+
+std::optional<cv::Point2d> CameraScorerRos::projectTarget(const std_msgs::Header& header, const cv::Size& size)
+{
+  if (!target_ || !have_camera_info_)
+    return std::nullopt;
+  if (std::fabs((header.stamp - target_->header.stamp).toSec()) > target_timeout_)
+    return std::nullopt;
+  geometry_msgs::PointStamped in = *target_, out;
+  try
+  {
+    if (in.header.frame_id == header.frame_id)
+      out = in;
+    else
+    {
+      in.header.stamp = ros::Time(0);
+      tf_buffer_->transform(in, out, header.frame_id);
+    }
+  }
+  catch (const tf2::TransformException& e)
+  {
+    ++tf_failures_;
+    ROS_WARN_THROTTLE(5.0, "%s: cannot bring the target from %s into %s: %s", name_.c_str(),
+                      target_->header.frame_id.c_str(), header.frame_id.c_str(), e.what());
+    return std::nullopt;
+  }
+  if (out.point.z <= 0.0)
+    return std::nullopt;  // behind the camera
+  cv::Point2d px = camera_model_.project3dToPixel(cv::Point3d(out.point.x, out.point.y, out.point.z));
+  // camera_info may describe another resolution than the image (binning, resizing)
+  if (camera_model_.fullResolution().width > 0 && camera_model_.fullResolution().width != size.width)
+  {
+    px.x *= static_cast<double>(size.width) / camera_model_.fullResolution().width;
+    px.y *= static_cast<double>(size.height) / camera_model_.fullResolution().height;
+  }
+  return px;
+}
+
+void CameraScorerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
+{
+  processImage(msg);
+  diagnostics_->update();  // outside the lock: diagnose() takes it
+}
+
+void CameraScorerRos::processImage(const sensor_msgs::ImageConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  last_image_ = msg;
+  cv::Mat bgr;
+  try
+  {
+    bgr = imageToBgr(msg->encoding, static_cast<int>(msg->width), static_cast<int>(msg->height), msg->step,
+                     msg->data.data(), msg->data.size());
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ++bad_images_;
+    last_bad_image_ = e.what();
+    ROS_WARN_THROTTLE(5.0, "%s: skipped an image: %s", name_.c_str(), e.what());
+    return;
+  }
+  ++frames_;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto target_px = projectTarget(msg->header, bgr.size());
+  const CameraScore s = scorer_->process(bgr, target_px);
+  last_processing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+  ModalityScore::Ptr out(new ModalityScore);
+  out->header = msg->header;
+  out->modality = modality_;
+  out->detected = s.detected;
+  out->score = static_cast<float>(s.score);
+  out->track_id = s.track_id;
+  if (s.detected)
+    ++detected_frames_;
+  if (s.detected && target_px && s.box.contains(*target_px))
+  {
+    // associated with the 3-D target: publish its position in its own frame
+    ++associated_;
+    out->has_position = true;
+    out->header.frame_id = target_->header.frame_id;
+    out->position = target_->point;
+  }
+  score_pub_.publish(out);
+
+  if (debug_pub_.getNumSubscribers() > 0)
+  {
+    cv_bridge::CvImage debug(msg->header, "bgr8", bgr.clone());
+    for (const auto& d : s.detections)
+      cv::rectangle(debug.image, d.box, cv::Scalar(200, 200, 0), 1);
+    if (s.track_id)
+    {
+      const cv::Scalar colour = s.detected ? cv::Scalar(0, 220, 0) : cv::Scalar(0, 140, 255);
+      cv::rectangle(debug.image, s.box, colour, 3);
+      char label[64];
+      std::snprintf(label, sizeof(label), "#%u %.2f", s.track_id, s.score);
+      cv::putText(debug.image, label, cv::Point(cvRound(s.box.x), std::max(15, cvRound(s.box.y) - 5)),
+                  cv::FONT_HERSHEY_SIMPLEX, 0.6, colour, 2);
+    }
+    if (target_px)
+      cv::drawMarker(debug.image, *target_px, cv::Scalar(255, 0, 255), cv::MARKER_CROSS, 20, 2);
+    debug_pub_.publish(debug.toImageMsg());
+  }
+}
+
+void CameraScorerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  status.add("frames", static_cast<unsigned>(frames_));
+  status.add("detected frames", static_cast<unsigned>(detected_frames_));
+  status.add("bad images", static_cast<unsigned>(bad_images_));
+  status.add("last bad image", last_bad_image_);
+  status.add("target transform failures", static_cast<unsigned>(tf_failures_));
+  status.add("associated with target", static_cast<unsigned>(associated_));
+  status.add("full scans", static_cast<unsigned>(scorer_->fullScans()));
+  status.addf("processing (ms)", "%.1f", last_processing_ms_);
+  if (bad_images_ > 0 && frames_ == 0)
+    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "every image was unusable: " + last_bad_image_);
+  else if (bad_images_ > 0)
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "some images were skipped: " + last_bad_image_);
+  else
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "scoring");
+}
+
+}  // namespace reliability_fusion

@@ -1,0 +1,296 @@
+// Interface tests of the camera scorer nodelet (in a real manager) and node: real vtest.avi frames
+// at the frame rate, lazy subscription, target association, bad images, bad parameters, parity.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <mutex>
+
+#include <cv_bridge/cv_bridge.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <geometry_msgs/PointStamped.h>
+#include <nodelet/NodeletLoad.h>
+#include <opencv2/videoio.hpp>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
+#include <sensor_msgs/CameraInfo.h>
+
+#include "reliability_fusion/ModalityScore.h"
+
+using reliability_fusion::ModalityScore;
+
+namespace
+{
+struct Harness
+{
+  ros::NodeHandle nh;
+  ros::Publisher image_pub = nh.advertise<sensor_msgs::Image>("/camera/image", 10);
+  ros::Publisher info_pub = nh.advertise<sensor_msgs::CameraInfo>("/camera/camera_info", 10, true);
+  ros::Publisher target_pub = nh.advertise<geometry_msgs::PointStamped>("/camera/target", 10);
+  ros::Subscriber score_sub[2], diag_sub, log_sub;
+  std::mutex mutex;
+  std::map<int64_t, ModalityScore::ConstPtr> scores[2];  // by stamp
+  std::map<std::string, diagnostic_msgs::DiagnosticStatus> diagnostics;
+  std::vector<std::string> logs;
+  std::vector<cv::Mat> frames;
+
+  void subscribeScores()
+  {
+    const char* topics[] = { "/camera/score", "/camera_node/score" };
+    for (int i = 0; i < 2; ++i)
+      score_sub[i] = nh.subscribe<ModalityScore>(topics[i], 100, [this, i](const ModalityScore::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(mutex);
+        scores[i][m->header.stamp.toNSec()] = m;
+      });
+    diag_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+        "/diagnostics", 100, [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+          std::lock_guard<std::mutex> l(mutex);
+          for (const auto& s : m->status)
+            diagnostics[s.name] = s;
+        });
+    log_sub = nh.subscribe<rosgraph_msgs::Log>("/rosout", 1000, [this](const rosgraph_msgs::Log::ConstPtr& m) {
+      std::lock_guard<std::mutex> l(mutex);
+      logs.push_back(m->msg);
+    });
+  }
+
+  sensor_msgs::ImagePtr image(int index, const ros::Time& stamp)
+  {
+    cv_bridge::CvImage c;
+    c.header.stamp = stamp;
+    c.header.frame_id = "camera_optical";
+    c.encoding = "bgr8";
+    c.image = frames.at(static_cast<std::size_t>(index));
+    return c.toImageMsg();
+  }
+
+  std::size_t count(int i)
+  {
+    std::lock_guard<std::mutex> l(mutex);
+    return scores[i].size();
+  }
+};
+Harness* h = nullptr;
+ros::Time t0;
+}  // namespace
+
+TEST(CameraScorerInterfaces, SubscribesTheImageOnlyWhileSomeoneListens)
+{
+  ros::WallDuration(1.0).sleep();
+  EXPECT_EQ(h->image_pub.getNumSubscribers(), 0u) << "the scorer should not subscribe without listeners";
+  h->subscribeScores();
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
+  while (h->image_pub.getNumSubscribers() < 2 && ros::WallTime::now() < deadline)
+    ros::WallDuration(0.05).sleep();
+  EXPECT_EQ(h->image_pub.getNumSubscribers(), 2u);
+}
+
+TEST(CameraScorerInterfaces, ScoresRealFramesAtTheFrameRate)
+{
+  sensor_msgs::CameraInfo info;
+  info.header.frame_id = "camera_optical";
+  info.width = 768;
+  info.height = 576;
+  info.K = { 500, 0, 384, 0, 500, 288, 0, 0, 1 };
+  info.P = { 500, 0, 384, 0, 0, 500, 288, 0, 0, 0, 1, 0 };
+  info.R = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  info.distortion_model = "plumb_bob";
+  info.D = { 0, 0, 0, 0, 0 };
+  h->info_pub.publish(info);
+  t0 = ros::Time::now();
+  ros::Rate rate(15.0);
+  const int n = 60;
+  for (int i = 0; i < n; ++i)
+  {
+    h->image_pub.publish(h->image(i, t0 + ros::Duration(i / 15.0)));
+    rate.sleep();
+  }
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
+  while ((h->count(0) < static_cast<std::size_t>(n) || h->count(1) < static_cast<std::size_t>(n)) &&
+         ros::WallTime::now() < deadline)
+    ros::WallDuration(0.05).sleep();
+  for (int k = 0; k < 2; ++k)
+  {
+    SCOPED_TRACE(k == 0 ? "nodelet" : "node");
+    std::lock_guard<std::mutex> l(h->mutex);
+    ASSERT_EQ(h->scores[k].size(), static_cast<std::size_t>(n)) << "a score per frame";
+    // one score per frame, stamped like the frame: at the frame rate
+    const double span = (ros::Time().fromNSec(h->scores[k].rbegin()->first) -
+                         ros::Time().fromNSec(h->scores[k].begin()->first)).toSec();
+    EXPECT_NEAR(span / (n - 1), 1.0 / 15.0, 1e-6);
+    int detected = 0;
+    std::map<uint32_t, int> ids;
+    for (const auto& kv : h->scores[k])
+    {
+      const auto& s = *kv.second;
+      EXPECT_EQ(s.modality, "camera");
+      EXPECT_GE(s.score, 0.0f);
+      EXPECT_LE(s.score, 1.0f);
+      if (s.detected)
+      {
+        ++detected;
+        ++ids[s.track_id];
+        EXPECT_GT(s.score, 0.2f);
+      }
+      else
+      {
+        EXPECT_EQ(s.score, 0.0f);
+      }
+    }
+    EXPECT_GE(detected, 30);
+    int longest = 0;
+    for (const auto& kv : ids)
+      longest = std::max(longest, kv.second);
+    EXPECT_GE(longest, 30);
+  }
+}
+
+TEST(CameraScorerInterfaces, NodeAndNodeletGiveTheSameScores)
+{
+  std::lock_guard<std::mutex> l(h->mutex);
+  std::size_t compared = 0;
+  for (const auto& kv : h->scores[0])
+  {
+    const auto it = h->scores[1].find(kv.first);
+    if (it == h->scores[1].end())
+      continue;
+    ++compared;
+    EXPECT_EQ(kv.second->detected, it->second->detected);
+    EXPECT_FLOAT_EQ(kv.second->score, it->second->score);
+    EXPECT_EQ(kv.second->track_id, it->second->track_id);
+  }
+  EXPECT_GE(compared, 60u);
+}
+
+TEST(CameraScorerInterfaces, AssociatesWithAProjectedTarget)
+{
+  // the last tracked box, back-projected at 4 m in the camera's optical frame
+  ModalityScore::ConstPtr last;
+  {
+    std::lock_guard<std::mutex> l(h->mutex);
+    for (auto it = h->scores[0].rbegin(); it != h->scores[0].rend() && !last; ++it)
+      if (it->second->detected)
+        last = it->second;
+  }
+  ASSERT_TRUE(last);
+  // The scorer does not publish its box; find the person again with the target at the centre of
+  // the frame region where the tracked person is: use the debug-free route of re-running
+  // association on the next frames with the target at each detection's centre is not possible
+  // from outside, so project a target at the image centre column of the tracked person by
+  // scanning candidate pixels: the scorer reports has_position when the target falls in its box.
+  int associated = 0;
+  const ros::Time base = t0 + ros::Duration(10.0);
+  for (int i = 0; i < 60 && associated == 0; ++i)
+  {
+    const double u = 40 + (i % 12) * 60, v = 200 + (i / 12) * 60;  // sweep the frame
+    geometry_msgs::PointStamped target;
+    target.header.frame_id = "camera_optical";
+    target.header.stamp = base + ros::Duration(i / 15.0);
+    target.point.z = 4.0;
+    target.point.x = (u - 384) / 500.0 * 4.0;
+    target.point.y = (v - 288) / 500.0 * 4.0;
+    h->target_pub.publish(target);
+    ros::WallDuration(0.03).sleep();
+    h->image_pub.publish(h->image(60 + (i % 10), target.header.stamp));
+    ros::WallDuration(0.1).sleep();
+    std::lock_guard<std::mutex> l(h->mutex);
+    const auto it = h->scores[0].find(target.header.stamp.toNSec());
+    if (it != h->scores[0].end() && it->second->has_position)
+    {
+      ++associated;
+      EXPECT_EQ(it->second->header.frame_id, "camera_optical");
+      EXPECT_NEAR(it->second->position.x, target.point.x, 1e-9);
+      EXPECT_NEAR(it->second->position.z, 4.0, 1e-9);
+    }
+  }
+  EXPECT_GE(associated, 1) << "no target projection fell into the tracked person's box";
+}
+
+TEST(CameraScorerInterfaces, BadImagesAreSkippedAndCounted)
+{
+  const ros::Time base = t0 + ros::Duration(30.0);
+  sensor_msgs::ImagePtr bad(new sensor_msgs::Image(*h->image(0, base)));
+  bad->encoding = "yuv422";
+  h->image_pub.publish(bad);
+  sensor_msgs::ImagePtr empty(new sensor_msgs::Image);
+  empty->header.stamp = base + ros::Duration(0.1);
+  empty->encoding = "bgr8";
+  h->image_pub.publish(empty);
+  sensor_msgs::ImagePtr truncated(new sensor_msgs::Image(*h->image(1, base + ros::Duration(0.2))));
+  truncated->data.resize(truncated->data.size() / 2);
+  h->image_pub.publish(truncated);
+  ros::WallDuration(0.2).sleep();
+  h->image_pub.publish(h->image(2, base + ros::Duration(0.3)));
+  ros::WallDuration(2.5).sleep();
+  std::lock_guard<std::mutex> l(h->mutex);
+  for (int k = 0; k < 2; ++k)
+  {
+    EXPECT_EQ(h->scores[k].count((base).toNSec()), 0u) << "a bad image must not be scored";
+    EXPECT_EQ(h->scores[k].count((base + ros::Duration(0.3)).toNSec()), 1u) << "the next good image is scored";
+  }
+  bool found = false;
+  for (const auto& kv : h->diagnostics)
+  {
+    if (kv.first.find("camera_scorer: camera scorer") == std::string::npos)
+      continue;
+    for (const auto& v : kv.second.values)
+      if (v.key == "bad images" && v.value == "3")
+        found = true;
+  }
+  EXPECT_TRUE(found) << "diagnostics should count 3 bad images";
+  bool warned = false;
+  for (const auto& m : h->logs)
+    warned = warned || m.find("unsupported encoding 'yuv422'") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
+TEST(CameraScorerInterfaces, BadParametersRefuseToLoad)
+{
+  ros::ServiceClient load = h->nh.serviceClient<nodelet::NodeletLoad>("/manager/load_nodelet");
+  ASSERT_TRUE(load.waitForExistence(ros::Duration(10.0)));
+  const std::vector<std::pair<std::string, std::string>> cases{
+    { "detectors", "hog,sift" }, { "full_scan_every", "0" }, { "max_width", "10" }, { "dnn_model", "/nonexistent.onnx" } };
+  int k = 0;
+  for (const auto& c : cases)
+  {
+    const std::string name = "/bad_camera_" + std::to_string(k++);
+    h->nh.setParam(name + "/" + c.first, c.first == "full_scan_every" || c.first == "max_width"
+                                             ? XmlRpc::XmlRpcValue(std::stoi(c.second))
+                                             : XmlRpc::XmlRpcValue(c.second));
+    if (c.first == "dnn_model")
+      h->nh.setParam(name + "/detectors", std::string("dnn"));
+    nodelet::NodeletLoad srv;
+    srv.request.name = name;
+    srv.request.type = "reliability_fusion/CameraScorerNodelet";
+    const bool called = load.call(srv);
+    EXPECT_FALSE(called && srv.response.success) << c.first;
+    ros::WallDuration(0.5).sleep();
+    std::lock_guard<std::mutex> l(h->mutex);
+    bool named = false;
+    for (const auto& m : h->logs)
+      named = named || (m.find(name + ": refusing to start") != std::string::npos &&
+                        m.find(c.first == "dnn_model" ? "dnn_model" : "~" + c.first) != std::string::npos);
+    EXPECT_TRUE(named) << c.first;
+  }
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_camera_scorer_interfaces");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  Harness harness;
+  cv::VideoCapture video("/usr/share/doc/opencv-doc/examples/data/vtest.avi");
+  cv::Mat f;
+  while (harness.frames.size() < 70 && video.read(f))
+    harness.frames.push_back(f.clone());
+  if (harness.frames.size() < 70)
+  {
+    std::fprintf(stderr, "vtest.avi missing: scripts/install-deps installs opencv-doc\n");
+    return 1;
+  }
+  h = &harness;
+  const int r = RUN_ALL_TESTS();
+  spinner.stop();
+  return r;
+}
