@@ -47,7 +47,8 @@ add_library(reliability_fusion_core
   src/core/fusion_parameters.cpp
   src/core/fusion_core.cpp
   src/core/position_fusion.cpp
-  src/core/replay.cpp)
+  src/core/replay.cpp
+  src/core/evaluation.cpp)
 target_include_directories(reliability_fusion_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
 target_compile_options(reliability_fusion_core PRIVATE ${RF_WARNINGS})
 
@@ -65,6 +66,8 @@ target_compile_options(reliability_fusion_camera PRIVATE ${RF_WARNINGS} -Wno-dep
 add_executable(score_video src/tools/score_video_main.cpp)
 target_link_libraries(score_video reliability_fusion_camera)
 target_compile_options(score_video PRIVATE ${RF_WARNINGS})
+
+include(cmake/evaluation.cmake)
 
 add_executable(replay src/tools/replay_main.cpp)
 target_link_libraries(replay reliability_fusion_core)
@@ -107,7 +110,7 @@ install(TARGETS reliability_fusion_core reliability_fusion_camera reliability_fu
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS replay score_video fusion_node camera_scorer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS replay score_video evaluate fusion_node camera_scorer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

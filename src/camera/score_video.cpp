@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <stdexcept>
 
@@ -29,6 +30,8 @@ std::string scoreVideoUsage()
          "  --dnn-model F --dnn-config F --dnn-width W --dnn-height H --dnn-class C\n"
          "  --dnn-scale S --dnn-floor P --dnn-multiply-objectness 0|1   a user-supplied OpenCV DNN person detector\n"
          "  --frames N            stop after N frames\n"
+         "  --detections FILE     also write every merged detection: frame,source,score,raw,x,y,width,height\n"
+         "  --each                score each image on its own (a fresh tracker per image: snapshots, not a sequence)\n"
          "  --help\n";
 }
 
@@ -64,6 +67,11 @@ ScoreVideoOptions parseScoreVideoArguments(const std::vector<std::string>& args)
       o.help = true;
       continue;
     }
+    if (a == "--each")
+    {
+      o.each = true;
+      continue;
+    }
     if (a.rfind("--", 0) != 0)
     {
       o.inputs.push_back(a);
@@ -90,6 +98,7 @@ ScoreVideoOptions parseScoreVideoArguments(const std::vector<std::string>& args)
     else if (a == "--dnn-floor") p.dnn.confidence_floor = num(a, v);
     else if (a == "--dnn-multiply-objectness") p.dnn.multiply_objectness = num(a, v) != 0.0;
     else if (a == "--frames") o.max_frames = integer(a, v);
+    else if (a == "--detections") o.detections = v;
     else throw std::invalid_argument("unknown option " + a + " (see --help)");
   }
   if (!o.help)
@@ -135,6 +144,17 @@ int scoreVideoMain(const std::vector<std::string>& args, std::ostream& out, std:
     err << "score_video: cannot read '" << o.inputs[0] << "' as a video or an image\n";
     return 2;
   }
+  std::ofstream detections;
+  if (!o.detections.empty())
+  {
+    detections.open(o.detections);
+    if (!detections)
+    {
+      err << "score_video: cannot write '" << o.detections << "'\n";
+      return 2;
+    }
+    detections << "frame,source,score,raw,x,y,width,height\n";
+  }
   out << "frame,detected,score,x,y,width,height\n";
   char line[256];
   for (long frame = 0; o.max_frames < 0 || frame < o.max_frames; ++frame)
@@ -156,7 +176,18 @@ int scoreVideoMain(const std::vector<std::string>& args, std::ostream& out, std:
         return 2;
       }
     }
+    if (o.each)
+      scorer->reset();
     const CameraScore s = scorer->process(image);
+    if (detections.is_open())
+    {
+      for (const auto& d : s.detections)
+      {
+        std::snprintf(line, sizeof(line), "%ld,%s,%.6f,%.4f,%.1f,%.1f,%.1f,%.1f\n", frame, d.source.c_str(), d.score,
+                      d.raw, d.box.x, d.box.y, d.box.width, d.box.height);
+        detections << line;
+      }
+    }
     if (s.detected)
       std::snprintf(line, sizeof(line), "%ld,1,%.6f,%.1f,%.1f,%.1f,%.1f\n", frame, s.score, s.box.x, s.box.y,
                     s.box.width, s.box.height);

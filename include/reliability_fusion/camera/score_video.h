@@ -15,6 +15,8 @@ struct ScoreVideoOptions
   CameraScorerParameters scorer;
   std::vector<std::string> inputs;  ///< one video file, or image files in order
   long max_frames = -1;             ///< -1: all
+  std::string detections;           ///< optional CSV of every merged detection
+  bool each = false;                ///< a fresh tracker per image (independent snapshots)
   bool help = false;
 };
 
