@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 
   add_rostest_gtest(test_camera_scorer_interfaces test/camera_scorer.test test/test_camera_scorer_interfaces.cpp)
-  target_link_libraries(test_camera_scorer_interfaces ${catkin_LIBRARIES} ${OpenCV_LIBS})
+  target_link_libraries(test_camera_scorer_interfaces reliability_fusion_camera ${catkin_LIBRARIES} ${OpenCV_LIBS})
   add_dependencies(test_camera_scorer_interfaces ${PROJECT_NAME}_generate_messages_cpp reliability_fusion_nodelets
                    camera_scorer_node)
   add_rostest_gtest(test_camera_zero_copy test/camera_zero_copy.test test/test_camera_zero_copy.cpp)
@@ -152,7 +152,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_fusion_interfaces PRIVATE FUSION_NODE_EXECUTABLE="$<TARGET_FILE:fusion_node>")
 
   add_rostest_gtest(test_camera_scorer_interfaces test/camera_scorer.test test/test_camera_scorer_interfaces.cpp)
-  target_link_libraries(test_camera_scorer_interfaces ${catkin_LIBRARIES} ${OpenCV_LIBS})
+  target_link_libraries(test_camera_scorer_interfaces reliability_fusion_camera ${catkin_LIBRARIES} ${OpenCV_LIBS})
   add_dependencies(test_camera_scorer_interfaces ${PROJECT_NAME}_generate_messages_cpp reliability_fusion_nodelets
                    camera_scorer_node)
   add_rostest_gtest(test_camera_zero_copy test/camera_zero_copy.test test/test_camera_zero_copy.cpp)

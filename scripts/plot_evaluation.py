@@ -2,6 +2,7 @@
 """Score-transition figures like the thesis' Figures 5-8 from the traces of `evaluate --traces DIR`.
 
 Usage: /usr/bin/python3 scripts/plot_evaluation.py TRACES_DIR OUT_DIR
+       /usr/bin/python3 scripts/plot_evaluation.py --real LABEL TRACES_DIR OUT_DIR
 
 Reads TRACES_DIR/index.csv and the per-configuration CSVs (frame,modality1,simulated,truth,fused,
 fused_q,average,max; empty = missing) and writes four PNGs to OUT_DIR:
@@ -9,6 +10,8 @@ fused_q,average,max; empty = missing) and writes four PNGs to OUT_DIR:
   fig6_pattern2.png    pattern 2, same parameters: six conditions
   fig7_thresholds.png  theta 0.65 / 0.75 / 0.85 for two conditions
   fig8_windows.png     W 5 / 10 for two conditions
+With --real LABEL (traces of a run on a real modality-1 trace, LABEL names it in the legend) only
+  fig9_real_pattern1.png   the six conditions of fig5 on the real trace, with its stable part marked
 Colours as in the thesis: simulated modality blue, modality 1 orange, average green, max dotted red,
 the method (q = 0) solid red; the method with process noise dashed purple. Yellow: phases where the
 simulated modality is unreliable (sigma = h). Green strip under the axis: ground-truth positive frames.
@@ -51,7 +54,7 @@ def load_trace(directory, row):
     return columns
 
 
-def panel(ax, directory, row, letter):
+def panel(ax, directory, row, letter, modality1_label="modality 1 (RGB-like)", mark_stable=False):
     t = load_trace(directory, row)
     frames = t["frame"]
     theta = float(row["theta"])
@@ -63,7 +66,9 @@ def panel(ax, directory, row, letter):
     positive = [f for f, v in zip(frames, t["truth"]) if v == 1]
     ax.vlines(positive, -0.07, -0.02, color="tab:green", lw=0.8, alpha=0.6)
     ax.plot(frames, t["simulated"], color="tab:blue", lw=0.7, label="simulated modality")
-    ax.plot(frames, t["modality1"], color="tab:orange", lw=0.9, label="modality 1 (RGB-like)")
+    if mark_stable:
+        ax.axvline(int(row["stable_from"]), color="tab:orange", lw=1.0, ls="-.", label="modality 1 stable from (label)")
+    ax.plot(frames, t["modality1"], color="tab:orange", lw=0.9, label=modality1_label)
     ax.plot(frames, t["average"], color="tab:green", lw=0.8, label="average")
     ax.plot(frames, t["max"], color="red", lw=0.8, ls=":", label="max")
     ax.plot(frames, t["fused"], color="red", lw=1.6, label="ours (q = 0)")
@@ -79,17 +84,17 @@ def panel(ax, directory, row, letter):
     ax.set_ylabel("score", fontsize=7)
 
 
-def figure(directory, rows, columns, title, path):
+def figure(directory, rows, columns, title, path, **panel_options):
     nrows = (len(rows) + columns - 1) // columns
     fig, axes = plt.subplots(nrows, columns, figsize=(5.2 * columns, 2.5 * nrows + 0.7), squeeze=False)
     for i, row in enumerate(rows):
-        panel(axes[i // columns][i % columns], directory, row, "abcdefgh"[i])
+        panel(axes[i // columns][i % columns], directory, row, "abcdefgh"[i], **panel_options)
     for j in range(len(rows), nrows * columns):
         axes[j // columns][j % columns].axis("off")
     height = 2.5 * nrows + 0.7
     handles, labels = axes[0][0].get_legend_handles_labels()
     fig.suptitle(title, fontsize=9, y=1 - 0.08 / height, va="top")
-    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 1 - 0.3 / height), ncol=7, fontsize=7,
+    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 1 - 0.3 / height), ncol=8, fontsize=7,
                frameon=False)
     fig.tight_layout(rect=(0, 0, 1, 1 - 0.55 / height))
     fig.savefig(path, dpi=100)
@@ -98,14 +103,25 @@ def figure(directory, rows, columns, title, path):
 
 
 def main():
-    if len(sys.argv) != 3:
+    args = sys.argv[1:]
+    real = None
+    if len(args) == 4 and args[0] == "--real":
+        real = args[1]
+        args = args[2:]
+    if len(args) != 2:
         raise SystemExit(__doc__)
-    directory, out = sys.argv[1], sys.argv[2]
+    directory, out = args
     os.makedirs(out, exist_ok=True)
     index = load_index(directory)
     base = dict(theta=0.75, window=5, prior=0.5)
     conditions = [("mhhh", "hhhh"), ("mhhh", "mmmm"), ("lmhh", "hmmm"), ("lmhh", "hmll"), ("llhh", "hhll"),
                   ("llll", "hhhh")]
+    if real is not None:
+        rows = [find(index, 1, m, s, **base) for m, s in conditions]
+        figure(directory, rows, 2, "Pattern 1 (theta = 0.75, prior (0.5, 0.05), W = 5), first seed; modality 1: %s, "
+               "stable from frame %s" % (real, rows[0]["stable_from"]), os.path.join(out, "fig9_real_pattern1.png"),
+               modality1_label="modality 1 (%s)" % real, mark_stable=True)
+        return
     figure(directory, [find(index, 1, m, s, **base) for m, s in conditions], 2,
            "Pattern 1 (theta = 0.75, prior (0.5, 0.05), W = 5), first seed", os.path.join(out, "fig5_pattern1.png"))
     conditions2 = [("mhhh", "hhhh"), ("mhhh", "mlll"), ("lmhh", "hmmm"), ("lmhh", "hmll"), ("llhh", "hhll"),

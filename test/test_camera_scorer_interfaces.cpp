@@ -15,6 +15,7 @@
 #include <sensor_msgs/CameraInfo.h>
 
 #include "reliability_fusion/ModalityScore.h"
+#include "reliability_fusion/camera/camera_scorer.h"
 
 using reliability_fusion::ModalityScore;
 
@@ -118,6 +119,7 @@ TEST(CameraScorerInterfaces, ScoresRealFramesAtTheFrameRate)
                          ros::Time().fromNSec(h->scores[k].begin()->first)).toSec();
     EXPECT_NEAR(span / (n - 1), 1.0 / 15.0, 1e-6);
     int detected = 0;
+    double mean_score = 0.0;
     std::map<uint32_t, int> ids;
     for (const auto& kv : h->scores[k])
     {
@@ -129,7 +131,7 @@ TEST(CameraScorerInterfaces, ScoresRealFramesAtTheFrameRate)
       {
         ++detected;
         ++ids[s.track_id];
-        EXPECT_GT(s.score, 0.2f);
+        mean_score += s.score;
       }
       else
       {
@@ -137,6 +139,7 @@ TEST(CameraScorerInterfaces, ScoresRealFramesAtTheFrameRate)
       }
     }
     EXPECT_GE(detected, 30);
+    EXPECT_GT(mean_score / std::max(1, detected), 0.5) << "a walking person should score well on average";
     int longest = 0;
     for (const auto& kv : ids)
       longest = std::max(longest, kv.second);
@@ -163,46 +166,55 @@ TEST(CameraScorerInterfaces, NodeAndNodeletGiveTheSameScores)
 
 TEST(CameraScorerInterfaces, AssociatesWithAProjectedTarget)
 {
-  // the last tracked box, back-projected at 4 m in the camera's optical frame
-  ModalityScore::ConstPtr last;
-  {
-    std::lock_guard<std::mutex> l(h->mutex);
-    for (auto it = h->scores[0].rbegin(); it != h->scores[0].rend() && !last; ++it)
-      if (it->second->detected)
-        last = it->second;
-  }
-  ASSERT_TRUE(last);
-  // The scorer does not publish its box; find the person again with the target at the centre of
-  // the frame region where the tracked person is: use the debug-free route of re-running
-  // association on the next frames with the target at each detection's centre is not possible
-  // from outside, so project a target at the image centre column of the tracked person by
-  // scanning candidate pixels: the scorer reports has_position when the target falls in its box.
-  int associated = 0;
+  // The scorer is deterministic: a CameraScorer in this process fed the same frames knows where the
+  // nodelet's tracked box is. Put the target at that box's centre, 4 m in front of the camera.
+  reliability_fusion::CameraScorer local{ reliability_fusion::CameraScorerParameters() };
+  for (int i = 0; i < 60; ++i)
+    local.process(h->frames[static_cast<std::size_t>(i)]);
+  int expected = 0, associated = 0;
   const ros::Time base = t0 + ros::Duration(10.0);
-  for (int i = 0; i < 60 && associated == 0; ++i)
+  for (int j = 60; j < 70; ++j)
   {
-    const double u = 40 + (i % 12) * 60, v = 200 + (i / 12) * 60;  // sweep the frame
+    const auto r = local.process(h->frames[static_cast<std::size_t>(j)]);
+    const double u = r.box.x + r.box.width / 2, v = r.box.y + r.box.height / 2;
     geometry_msgs::PointStamped target;
     target.header.frame_id = "camera_optical";
-    target.header.stamp = base + ros::Duration(i / 15.0);
+    target.header.stamp = base + ros::Duration((j - 60) / 15.0);
     target.point.z = 4.0;
     target.point.x = (u - 384) / 500.0 * 4.0;
     target.point.y = (v - 288) / 500.0 * 4.0;
     h->target_pub.publish(target);
-    ros::WallDuration(0.03).sleep();
-    h->image_pub.publish(h->image(60 + (i % 10), target.header.stamp));
-    ros::WallDuration(0.1).sleep();
+    ros::WallDuration(0.05).sleep();
+    h->image_pub.publish(h->image(j, target.header.stamp));
+    expected += r.detected ? 1 : 0;
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(5.0);
+    while (ros::WallTime::now() < until)
+    {
+      {
+        std::lock_guard<std::mutex> l(h->mutex);
+        if (h->scores[0].count(target.header.stamp.toNSec()) && h->scores[1].count(target.header.stamp.toNSec()))
+          break;
+      }
+      ros::WallDuration(0.02).sleep();
+    }
     std::lock_guard<std::mutex> l(h->mutex);
     const auto it = h->scores[0].find(target.header.stamp.toNSec());
-    if (it != h->scores[0].end() && it->second->has_position)
+    ASSERT_NE(it, h->scores[0].end());
+    EXPECT_EQ(it->second->detected, r.detected) << "frame " << j;
+    if (it->second->has_position)
     {
       ++associated;
       EXPECT_EQ(it->second->header.frame_id, "camera_optical");
       EXPECT_NEAR(it->second->position.x, target.point.x, 1e-9);
       EXPECT_NEAR(it->second->position.z, 4.0, 1e-9);
     }
+    else
+    {
+      EXPECT_FALSE(r.detected) << "detected at frame " << j << " with the target inside, but not associated";
+    }
   }
-  EXPECT_GE(associated, 1) << "no target projection fell into the tracked person's box";
+  EXPECT_GE(expected, 3);
+  EXPECT_EQ(associated, expected);
 }
 
 TEST(CameraScorerInterfaces, BadImagesAreSkippedAndCounted)

@@ -60,7 +60,9 @@ std::vector<Detection> HogDetector::detect(const cv::Mat& image, const cv::Rect&
   }
   std::vector<cv::Rect> found;
   std::vector<double> weights;
-  hog_.detectMultiScale(image(roi), found, weights, parameters_.hit_threshold,
+  // Around the tracked person the prior is strong: accept weaker windows there.
+  const bool region = roi.area() < image.rows * image.cols;
+  hog_.detectMultiScale(image(roi), found, weights, region ? parameters_.region_hit_threshold : parameters_.hit_threshold,
                         cv::Size(parameters_.stride, parameters_.stride), cv::Size(0, 0), parameters_.scale, 2.0);
   for (std::size_t i = 0; i < found.size(); ++i)
   {

@@ -21,7 +21,7 @@ std::string scoreVideoUsage()
          "options (the CameraScorerNodelet parameters):\n"
          "  --detectors LIST      comma-separated: hog, hog_daimler, upperbody, face, dnn (default hog,upperbody,face)\n"
          "  --max-width PX        downscale wider frames before detection, 0 = never (800)\n"
-         "  --full-scan-every N   scan the whole frame every N frames and when the track is lost (10)\n"
+         "  --full-scan-every N   scan the whole frame every N frames and when there is no track (15)\n"
          "  --roi-margin F        search region = predicted box grown by F on each side (0.5)\n"
          "  --lost-frames N       frames without a match before the track is dropped (10)\n"
          "  --iou-gate F          least IoU to continue the track (0.2)\n"

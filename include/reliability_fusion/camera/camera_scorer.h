@@ -21,7 +21,7 @@ struct CameraScorerParameters
   /// Ensemble members, comma-separated, from: hog, hog_daimler, upperbody, face, dnn.
   std::string detectors = "hog,upperbody,face";
   int max_width = 800;            ///< frames wider than this are downscaled before detection (0: never)
-  int full_scan_every = 10;       ///< scan the whole frame every N frames (and whenever the track is lost)
+  int full_scan_every = 15;       ///< scan the whole frame every N frames (and whenever there is no track)
   double roi_margin = 0.5;        ///< search region = predicted box grown by this fraction on each side
   double close_height = 0.4;      ///< a tracked box at least this fraction of the frame height is close:
                                   ///< the region search runs the close-people members (cascades) only then

@@ -48,7 +48,8 @@ public:
 struct HogParameters
 {
   bool daimler = false;        ///< false: default 64x128 detector; true: Daimler 48x96 (small, far people)
-  double hit_threshold = 0.0;  ///< SVM margin floor passed to detectMultiScale
+  double hit_threshold = 0.0;  ///< SVM margin floor passed to detectMultiScale (whole frame)
+  double region_hit_threshold = -0.3;  ///< the floor inside a search region around the tracked person
   double scale = 1.05;         ///< pyramid step
   int stride = 8;              ///< window stride in pixels
   double gain = 3.0;           ///< logistic gain on the margin
