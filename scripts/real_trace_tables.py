@@ -49,9 +49,13 @@ def table2(main_path, real_path, main_label):
 def variants(list_path):
     with open(list_path) as f:
         rows = [line.strip().split(",") for line in f if line.strip()]
-    print("| Labelling rule | epsilon | Stable from | Row 7 (p 1, llll/hhhh, theta 0.75, W 5): Ours (q = 0) "
-          "Acc / Prec / Rec / Spec | Ours (q = 1e-6) | Average | Max | Mean accuracy over the readable rows: "
-          "Ours (q = 0) / Ours (q = 1e-6) / Average / Max |")
+    first = next((load(p) for _, _, _, p in rows if p), None)
+    r7 = first[7]["fused"] if first else None  # the headline cell, Table 2 row 7
+    qname = first[7]["q"]["process_noise"] if first else "q"
+    cell7 = tuple(r7[k] for k in ("pattern", "mu_s", "sigma_s", "theta", "window")) if r7 else ("?",) * 5
+    print("| Labelling rule | epsilon | Stable from | Row 7 (p %s, %s/%s, theta %s, W %s): Ours (q = 0) "
+          "Acc / Prec / Rec / Spec | Ours (q = %s) | Average | Max | Mean accuracy over the readable rows: "
+          "Ours (q = 0) / Ours (q = %s) / Average / Max |" % (cell7 + (qname, qname)))
     print("|---|---|---|---|---|---|---|---|")
     for rule, eps, start, path in rows:
         if not path:

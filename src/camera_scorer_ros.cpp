@@ -34,7 +34,16 @@ CameraScorerRos::CameraScorerRos(const ros::NodeHandle& nh, const ros::NodeHandl
 {
 }
 
-CameraScorerRos::~CameraScorerRos() = default;
+CameraScorerRos::~CameraScorerRos()
+{
+  // Stop every source of callbacks before the members they use go away.
+  diagnostics_timer_.stop();
+  image_sub_.shutdown();
+  info_sub_.shutdown();
+  target_sub_.shutdown();
+  score_pub_.shutdown();
+  debug_pub_.shutdown();
+}
 
 void CameraScorerRos::initialize()
 {
@@ -53,8 +62,10 @@ void CameraScorerRos::initialize()
   read(pnh_, "start_score", p.tracker.start_score, "a number in [0, 1]");
   read(pnh_, "hog_gain", p.hog.gain, "a number > 0");
   read(pnh_, "hog_offset", p.hog.offset, "a number");
-  read(pnh_, "cascade_gain", p.upperbody.gain, "a number > 0");
-  read(pnh_, "cascade_offset", p.upperbody.offset, "a number");
+  read(pnh_, "upperbody_gain", p.upperbody.gain, "a number > 0");
+  read(pnh_, "upperbody_offset", p.upperbody.offset, "a number");
+  read(pnh_, "face_gain", p.face.gain, "a number > 0");
+  read(pnh_, "face_offset", p.face.offset, "a number");
   read(pnh_, "upperbody_file", p.upperbody.file, "a path");
   read(pnh_, "face_file", p.face.file, "a path");
   read(pnh_, "dnn_model", p.dnn.model, "a path");
@@ -127,6 +138,12 @@ void CameraScorerRos::infoCallback(const sensor_msgs::CameraInfoConstPtr& msg)
 void CameraScorerRos::targetCallback(const geometry_msgs::PointStamped::ConstPtr& msg)
 {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!std::isfinite(msg->point.x) || !std::isfinite(msg->point.y) || !std::isfinite(msg->point.z))
+  {
+    ++bad_targets_;
+    ROS_WARN_THROTTLE(5.0, "%s: ignored a non-finite target", name_.c_str());
+    return;
+  }
   target_ = msg;
 }
 
@@ -140,7 +157,7 @@ std::optional<cv::Point2d> CameraScorerRos::projectTarget(const std_msgs::Header
 {
   if (!target_ || !have_camera_info_)
     return std::nullopt;
-  if (std::fabs((header.stamp - target_->header.stamp).toSec()) > target_timeout_)
+  if (std::fabs(header.stamp.toSec() - target_->header.stamp.toSec()) > target_timeout_)
     return std::nullopt;
   geometry_msgs::PointStamped in = *target_, out;
   try
@@ -160,8 +177,8 @@ std::optional<cv::Point2d> CameraScorerRos::projectTarget(const std_msgs::Header
                       target_->header.frame_id.c_str(), header.frame_id.c_str(), e.what());
     return std::nullopt;
   }
-  if (out.point.z <= 0.0)
-    return std::nullopt;  // behind the camera
+  if (!(out.point.z > 0.0))
+    return std::nullopt;  // behind the camera (or not finite)
   cv::Point2d px = camera_model_.project3dToPixel(cv::Point3d(out.point.x, out.point.y, out.point.z));
   // camera_info may describe another resolution than the image (binning, resizing)
   if (camera_model_.fullResolution().width > 0 && camera_model_.fullResolution().width != size.width)
@@ -169,13 +186,14 @@ std::optional<cv::Point2d> CameraScorerRos::projectTarget(const std_msgs::Header
     px.x *= static_cast<double>(size.width) / camera_model_.fullResolution().width;
     px.y *= static_cast<double>(size.height) / camera_model_.fullResolution().height;
   }
+  if (!std::isfinite(px.x) || !std::isfinite(px.y))
+    return std::nullopt;
   return px;
 }
 
 void CameraScorerRos::imageCallback(const sensor_msgs::ImageConstPtr& msg)
 {
-  processImage(msg);
-  diagnostics_->update();  // outside the lock: diagnose() takes it
+  processImage(msg);  // diagnostics are published by their own timer
 }
 
 void CameraScorerRos::processImage(const sensor_msgs::ImageConstPtr& msg)
@@ -183,12 +201,17 @@ void CameraScorerRos::processImage(const sensor_msgs::ImageConstPtr& msg)
   std::lock_guard<std::mutex> lock(mutex_);
   last_image_ = msg;
   cv::Mat bgr;
+  std::optional<cv::Point2d> target_px;
+  CameraScore s;
+  const auto t0 = std::chrono::steady_clock::now();
   try
   {
     bgr = imageToBgr(msg->encoding, static_cast<int>(msg->width), static_cast<int>(msg->height), msg->step,
-                     msg->data.data(), msg->data.size());
+                     msg->data.data(), msg->data.size(), nullptr, msg->is_bigendian != 0);
+    target_px = projectTarget(msg->header, bgr.size());
+    s = scorer_->process(bgr, target_px);
   }
-  catch (const std::invalid_argument& e)
+  catch (const std::exception& e)  // std::invalid_argument from the checks, cv::Exception from OpenCV
   {
     ++bad_images_;
     last_bad_image_ = e.what();
@@ -196,9 +219,6 @@ void CameraScorerRos::processImage(const sensor_msgs::ImageConstPtr& msg)
     return;
   }
   ++frames_;
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto target_px = projectTarget(msg->header, bgr.size());
-  const CameraScore s = scorer_->process(bgr, target_px);
   last_processing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   ModalityScore::Ptr out(new ModalityScore);
@@ -247,6 +267,7 @@ void CameraScorerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
   status.add("bad images", static_cast<unsigned>(bad_images_));
   status.add("last bad image", last_bad_image_);
   status.add("target transform failures", static_cast<unsigned>(tf_failures_));
+  status.add("bad targets", static_cast<unsigned>(bad_targets_));
   status.add("associated with target", static_cast<unsigned>(associated_));
   status.add("full scans", static_cast<unsigned>(scorer_->fullScans()));
   status.addf("processing (ms)", "%.1f", last_processing_ms_);

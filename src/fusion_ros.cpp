@@ -1,5 +1,6 @@
 #include "reliability_fusion/fusion_ros.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -159,17 +160,17 @@ FusionRosParameters FusionRosParameters::fromParameterServer(const ros::NodeHand
   }
 
   long long window = static_cast<long long>(f.window);
-  readInt(pnh, "window", window, ">= 2");
-  if (window < 2)
+  readInt(pnh, "window", window, "in [2, 1000000]");
+  if (window < 2 || window > static_cast<long long>(kMaxWindow))
   {
-    throw std::invalid_argument(parameterError("~window", std::to_string(window), "an integer >= 2"));
+    throw std::invalid_argument(parameterError("~window", std::to_string(window), "an integer in [2, 1000000]"));
   }
   f.window = static_cast<std::size_t>(window);
 
   readDouble(pnh, "prior_mean", f.prior_mean, "in [0, 1]");
-  readDouble(pnh, "prior_std", f.prior_std, "> 0");
-  readDouble(pnh, "epsilon", f.epsilon, "> 0");
-  readDouble(pnh, "process_noise", f.process_noise, ">= 0");
+  readDouble(pnh, "prior_std", f.prior_std, "in [1e-6, 10]");
+  readDouble(pnh, "epsilon", f.epsilon, "in [1e-12, 1]");
+  readDouble(pnh, "process_noise", f.process_noise, "in [0, 1]");
   readDouble(pnh, "threshold", f.threshold, "in [0, 1]");
   readDouble(pnh, "slow_threshold", f.slow_threshold, "in [0, 1]");
   readDouble(pnh, "brake_threshold", f.brake_threshold, "in [slow_threshold, 1]");
@@ -237,7 +238,12 @@ FusionRos::FusionRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, cons
 
 FusionRos::~FusionRos()
 {
+  // Stop every source of callbacks before the members they use go away.
   timer_.stop();
+  for (auto& m : modalities_)
+    m.subscriber.shutdown();
+  reconfigure_server_.reset();
+  diagnostics_.reset();
 }
 
 void FusionRos::initialize()
@@ -292,10 +298,18 @@ bool FusionRos::transformPosition(Modality& modality, const ModalityScore& msg)
   geometry_msgs::PointStamped in;
   in.header = msg.header;
   in.point = msg.position;
+  if (!std::isfinite(in.point.x) || !std::isfinite(in.point.y) || !std::isfinite(in.point.z))
+  {
+    ++modality.bad_positions;
+    ROS_WARN_THROTTLE(5.0, "%s: %s reported a non-finite position; publishing without it", name_.c_str(),
+                      modality.name.c_str());
+    return false;
+  }
   if (in.header.frame_id.empty() || in.header.frame_id == parameters_.output_frame)
   {
+    // an empty frame_id is taken to be ~output_frame
     modality.position = Eigen::Vector3d(in.point.x, in.point.y, in.point.z);
-    return modality.position.allFinite();
+    return true;
   }
   geometry_msgs::PointStamped out;
   try
@@ -334,16 +348,39 @@ void FusionRos::scoreCallback(std::size_t m, const ModalityScore::ConstPtr& msg)
                       modality.name.c_str());
     return;
   }
-  const ros::Time stamp = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
+  const ros::Time now = ros::Time::now();
+  const ros::Time stamp = msg->header.stamp.isZero() ? now : msg->header.stamp;
+  // Differences in double seconds: ros::Time subtraction throws beyond +-68 years.
+  const double ahead = stamp.toSec() - now.toSec();
+  const double tolerance = std::max(parameters_.timeout, 1.0);
+  if (!now.isZero() && ahead > tolerance)
+  {
+    ++modality.rejected_stamp;
+    ROS_WARN_THROTTLE(5.0, "%s: rejected a %s score stamped %.3f s, %.3f s in the future (clocks out of sync?)",
+                      name_.c_str(), modality.name.c_str(), stamp.toSec(), ahead);
+    return;
+  }
   if (!modality.newest_stamp.isZero() && stamp < modality.newest_stamp)
   {
-    resetAfterTimeJump(modality.name + " score stamp " + std::to_string(stamp.toSec()) + " s is older than its previous " +
-                       std::to_string(modality.newest_stamp.toSec()) + " s");
+    const double back = modality.newest_stamp.toSec() - stamp.toSec();
+    if (back > tolerance)
+    {
+      // a bag restarted (without --clock), a sensor's clock reset
+      resetAfterTimeJump(modality.name + " score stamp " + std::to_string(stamp.toSec()) + " s is " +
+                         std::to_string(back) + " s older than its previous one");
+    }
+    else
+    {
+      ++modality.out_of_order;
+      ROS_WARN_THROTTLE(5.0, "%s: dropped a %s score %.3f s older than the previous one (out of order)",
+                        name_.c_str(), modality.name.c_str(), back);
+      return;
+    }
   }
-  modality.newest_stamp = stamp;
 
   if (!msg->detected)
   {
+    modality.newest_stamp = stamp;  // the scorer is alive: it looked and saw no person
     ++modality.not_detected;
     modality.has_position = false;
     if (parameters_.no_detection == NoDetectionPolicy::Missing)
@@ -356,9 +393,11 @@ void FusionRos::scoreCallback(std::size_t m, const ModalityScore::ConstPtr& msg)
   if (status == ScoreStatus::Rejected)
   {
     ++modality.rejected_nonfinite;
+    modality.has_position = false;
     ROS_WARN_THROTTLE(5.0, "%s: rejected a non-finite score (%f) from %s", name_.c_str(), score, modality.name.c_str());
     return;
   }
+  modality.newest_stamp = stamp;
   if (status == ScoreStatus::Clamped)
   {
     ++modality.clamped;
@@ -407,7 +446,7 @@ void FusionRos::timerCallback(const ros::TimerEvent&)
     bool fresh = false;
     if (!modality.newest_stamp.isZero())
     {
-      ages[m] = (now - modality.newest_stamp).toSec();
+      ages[m] = now.toSec() - modality.newest_stamp.toSec();
       fresh = ages[m] <= parameters_.timeout;
     }
     modality.stale = !fresh;
@@ -447,7 +486,7 @@ void FusionRos::timerCallback(const ros::TimerEvent&)
     s.window_fill = static_cast<uint32_t>(mr.window_fill);
     s.new_scores = static_cast<uint32_t>(mr.new_samples);
     s.age = ages[m];
-    s.rejected = static_cast<uint32_t>(modality.rejected_nonfinite + modality.rejected_name);
+    s.rejected = static_cast<uint32_t>(modality.rejected_nonfinite + modality.rejected_name + modality.rejected_stamp);
     s.clamped = static_cast<uint32_t>(modality.clamped);
     s.not_detected = static_cast<uint32_t>(modality.not_detected);
     s.has_position = modality.has_position && !modality.stale;
@@ -533,13 +572,16 @@ void FusionRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
     status.add(n + " stale", modality.stale ? "true" : "false");
     status.addf(n + " rate (Hz)", "%.2f", modality.rate);
     status.addf(n + " age (s)", "%.3f",
-                modality.newest_stamp.isZero() ? -1.0 : (now - modality.newest_stamp).toSec());
+                modality.newest_stamp.isZero() ? -1.0 : now.toSec() - modality.newest_stamp.toSec());
     status.add(n + " window fill", static_cast<unsigned>(core_->window(m).fill()));
     status.add(n + " rejected non-finite", static_cast<unsigned>(modality.rejected_nonfinite));
     status.add(n + " rejected wrong modality", static_cast<unsigned>(modality.rejected_name));
     status.add(n + " clamped", static_cast<unsigned>(modality.clamped));
     status.add(n + " not detected", static_cast<unsigned>(modality.not_detected));
     status.add(n + " transform failures", static_cast<unsigned>(modality.tf_failures));
+    status.add(n + " rejected future stamp", static_cast<unsigned>(modality.rejected_stamp));
+    status.add(n + " out of order", static_cast<unsigned>(modality.out_of_order));
+    status.add(n + " bad positions", static_cast<unsigned>(modality.bad_positions));
     if (modality.stale)
     {
       ++stale;
@@ -549,6 +591,7 @@ void FusionRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   last_diagnostics_time_ = now;
   status.add("time jumps", static_cast<unsigned>(time_jumps_));
   status.add("steps", static_cast<unsigned>(core_->stepCount()));
+  status.add("numerical resets", static_cast<unsigned>(core_->numericalResets()));
   status.addf("prior variance", "%.6g", core_->priorVariance());
   if (stale == modalities_.size())
   {

@@ -2,6 +2,7 @@
 // encoding, and parameter validation.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -128,6 +129,9 @@ TEST(CameraScorer, EveryAcceptedEncodingConvertsToBgr)
   EXPECT_EQ(m.at<cv::Vec3b>(1, 3), cv::Vec3b(77, 77, 77));
   m = imageToBgr("mono16", w, h, w * 2, mono16.data(), mono16.size());
   EXPECT_EQ(m.at<cv::Vec3b>(0, 0), cv::Vec3b(128, 128, 128));
+  // the same bytes read big-endian: 0x0080 -> 0
+  m = imageToBgr("mono16", w, h, w * 2, mono16.data(), mono16.size(), nullptr, true);
+  EXPECT_EQ(m.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 0));
   // a padded step is fine
   std::vector<std::uint8_t> padded(h * (w * 3 + 4), 0);
   EXPECT_NO_THROW(imageToBgr("bgr8", w, h, w * 3 + 4, padded.data(), padded.size()));
@@ -153,6 +157,7 @@ TEST(CameraScorer, BadImagesAreRejectedWithAClearMessage)
   EXPECT_NE(message("bgr8", 4, 2, 12, 23).find("malformed image"), std::string::npos);  // data too short
   EXPECT_NE(message("bgr8", 4, 2, 8, 16).find("malformed image"), std::string::npos);   // step < width x 3
   EXPECT_NE(message("mono8", 4, 2, 4, 24).find("malformed image"), std::string::npos);  // data too long
+  EXPECT_NE(message("mono16", 3, 2, 7, 14).find("not a multiple of 2"), std::string::npos);
   EXPECT_EQ(message("bgr8", 4, 2, 12, 24), "accepted");
 }
 
@@ -180,6 +185,11 @@ TEST(CameraScorer, ParametersAreValidated)
   expectError([](CameraScorerParameters& p) { p.tracker.iou_gate = 0; }, "iou_gate");
   expectError([](CameraScorerParameters& p) { p.hog.gain = 0; }, "hog_gain");
   expectError([](CameraScorerParameters& p) { p.close_height = 2; }, "close_height");
+  expectError([](CameraScorerParameters& p) { p.hog.offset = std::nan(""); }, "hog_offset");
+  expectError([](CameraScorerParameters& p) { p.upperbody.offset = INFINITY; }, "upperbody_offset");
+  expectError([](CameraScorerParameters& p) { p.dnn.person_class = -6; }, "dnn_class");
+  expectError([](CameraScorerParameters& p) { p.dnn.scale = 0; }, "dnn_scale");
+  expectError([](CameraScorerParameters& p) { p.face.min_size = 1; }, "face_min_size");
   CameraScorerParameters p;
   EXPECT_NO_THROW(p.validate());
   EXPECT_EQ(p.detectors, "hog,upperbody,face");

@@ -288,15 +288,19 @@ TEST(FusionCore, PropertiesOnRandomSequences)
       }
       else
       {
-        ASSERT_GE(r.prior_variance, q) << "prior variance fell below q at t " << t;
         ASSERT_GT(r.variance, 0.0);
       }
       previous_prior_variance = r.variance;
     }
     if (q > 0.0)
     {
-      // bounded below by a positive value: the steady state of the random walk is well above 0
-      EXPECT_GT(core.priorVariance(), 1e-7);
+      // Bounded below by a positive value: with precisions P of the present modalities, the prior
+      // variance v settles where v = 1 / (P + 1 / (v + q)), i.e. v >= v* of the largest P the
+      // windows can give (every window variance >= epsilon, so P <= 3 / epsilon).
+      const double P = 3.0 / 1e-6;
+      const double v_star = (-q + std::sqrt(q * q + 4.0 * q / P)) / 2.0;  // root of v^2 + q v - q / P
+      EXPECT_GE(core.priorVariance(), v_star * (1 - 1e-9));
+      EXPECT_GT(v_star, 0.0);
     }
   }
 }
@@ -337,6 +341,19 @@ TEST(FusionCore, SetParametersResizesWindowsAndRestartsThePrior)
   EXPECT_THROW(core.setParameters(p), std::invalid_argument);
   EXPECT_EQ(core.parameters().window, 2u);
   EXPECT_DOUBLE_EQ(core.parameters().threshold, 0.5);
+}
+
+TEST(FusionCore, NoDetectionAsZeroEntersTheWindow)
+{
+  // The ROS wrapper's ~no_detection: zero feeds score 0; missing feeds nothing (tested there).
+  FusionCore core(thesisParameters(), { "camera" });
+  core.addScore(0, 0.0);
+  core.addScore(0, 0.0);
+  const FusionResult r = core.step();
+  EXPECT_TRUE(r.modalities[0].present);
+  EXPECT_DOUBLE_EQ(r.modalities[0].mean, 0.0);
+  EXPECT_DOUBLE_EQ(r.modalities[0].variance, 1e-6);
+  EXPECT_LT(r.fused, 0.01);
 }
 
 TEST(FusionCore, SanitizeScore)

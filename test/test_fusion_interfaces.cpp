@@ -441,12 +441,28 @@ TEST(FusionInterfaces, BadInputsAreRejectedOrClampedAndCounted)
   h->camera_pub.publish(Harness::score("radar", 0.5, h->now));
   h->sendCloud(0.6);
   ASSERT_TRUE(h->step());
+  // stamps far in the future (unsynchronised clocks) and out of any range: rejected, no crash
+  h->camera_pub.publish(Harness::score("camera", 0.5, h->now + ros::Duration(100.0)));
+  h->camera_pub.publish(Harness::score("camera", 0.5, ros::Time(4294967295u, 0)));
+  // a scorer that looked and saw nobody: missing (~no_detection: missing), counted, and alive
+  auto nobody = Harness::score("camera", 0.9, h->now);
+  nobody->detected = false;
+  h->camera_pub.publish(nobody);
   h->sendCloud(0.6);
   ASSERT_TRUE(h->step());
   for (int i = 0; i < 2; ++i)
   {
     const auto& cam = state(*h->last(i), "camera");
-    EXPECT_EQ(cam.rejected - before.rejected, 4u) << kInstances[i];
+    EXPECT_FALSE(cam.present) << kInstances[i];
+    EXPECT_EQ(cam.not_detected - before.not_detected, 1u) << kInstances[i];
+    EXPECT_NEAR(cam.age, kPeriod, 1e-6) << "a not-detected message keeps the modality alive";
+  }
+  h->sendCloud(0.6);
+  ASSERT_TRUE(h->step());
+  for (int i = 0; i < 2; ++i)
+  {
+    const auto& cam = state(*h->last(i), "camera");
+    EXPECT_EQ(cam.rejected - before.rejected, 6u) << kInstances[i];
     EXPECT_EQ(cam.clamped - before.clamped, 1u) << kInstances[i];
     EXPECT_DOUBLE_EQ(cam.latest_score, 1.0);
     EXPECT_TRUE(std::isfinite(h->last(i)->score));
@@ -465,6 +481,7 @@ TEST(FusionInterfaces, BadInputsAreRejectedOrClampedAndCounted)
     EXPECT_EQ(value(s, "camera rejected wrong modality"), "2") << kInstances[i];
     EXPECT_EQ(value(s, "camera clamped"), "1") << kInstances[i];
     EXPECT_EQ(value(s, "cloud transform failures"), "1") << kInstances[i];
+    EXPECT_EQ(value(s, "camera rejected future stamp"), "2") << kInstances[i];
   }
 }
 
@@ -547,13 +564,17 @@ TEST(FusionInterfaces, BadParametersRefuseToLoad)
     std::string param, yaml, message;
   };
   const std::vector<Case> cases{
-    { "window", "1", "~window = 1 is out of range: ~window must be an integer >= 2" },
-    { "window", "abc", "~window = 'abc' is out of range: ~window must be an integer >= 2" },
+    { "window", "1", "~window = 1 is out of range: ~window must be an integer in [2, 1000000]" },
+    { "window", "2000000", "~window = 2000000 is out of range: ~window must be an integer in [2, 1000000]" },
+    { "window", "abc", "~window = 'abc' is out of range: ~window must be an integer in [2, 1000000]" },
     { "prior_mean", "1.5", "~prior_mean = 1.5 is out of range: ~prior_mean must be in [0, 1]" },
     { "prior_mean", "'high'", "~prior_mean = 'high' is out of range: ~prior_mean must be a number in [0, 1]" },
-    { "prior_std", "0", "~prior_std = 0 is out of range: ~prior_std must be finite and > 0" },
-    { "epsilon", "-1", "~epsilon = -1 is out of range: ~epsilon must be finite and > 0" },
-    { "process_noise", "-0.5", "~process_noise = -0.5 is out of range: ~process_noise must be finite and >= 0" },
+    { "prior_std", "0", "~prior_std = 0 is out of range: ~prior_std must be in [1e-6, 10] (> 0)" },
+    { "prior_std", "1.0e-170", "~prior_std = 1e-170 is out of range: ~prior_std must be in [1e-6, 10] (> 0)" },
+    { "epsilon", "-1", "~epsilon = -1 is out of range: ~epsilon must be in [1e-12, 1] (> 0)" },
+    { "epsilon", "1.0e-320", "~epsilon = " },
+    { "process_noise", "-0.5", "~process_noise = -0.5 is out of range: ~process_noise must be in [0, 1] (>= 0)" },
+    { "process_noise", "1.0e+308", "~process_noise = 1e+308 is out of range: ~process_noise must be in [0, 1] (>= 0)" },
     { "threshold", "1.5", "~threshold = 1.5 is out of range: ~threshold must be in [0, 1]" },
     { "brake_threshold", "0.1", "~brake_threshold = 0.1 is out of range: ~brake_threshold must be in [slow_threshold" },
     { "rate", "0", "~rate = 0 is out of range: ~rate must be in (0, 1000] Hz" },

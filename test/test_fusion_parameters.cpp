@@ -50,8 +50,14 @@ TEST(FusionParameters, EveryBadValueNamesItsParameterAndRange)
 {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  expectError([](FusionParameters& p) { p.window = 1; }, "window", ">= 2");
-  expectError([](FusionParameters& p) { p.window = 0; }, "window", ">= 2");
+  expectError([](FusionParameters& p) { p.window = 1; }, "window", "in [2, 1000000]");
+  expectError([](FusionParameters& p) { p.window = 0; }, "window", "in [2, 1000000]");
+  expectError([](FusionParameters& p) { p.window = 1000001; }, "window", "in [2, 1000000]");
+  // values whose squares or sums leave the double range would make the fused score NaN
+  expectError([](FusionParameters& p) { p.prior_std = 1e-170; }, "prior_std", "in [1e-6, 10]");
+  expectError([](FusionParameters& p) { p.prior_std = 1e200; }, "prior_std", "in [1e-6, 10]");
+  expectError([](FusionParameters& p) { p.epsilon = 1e-320; }, "epsilon", "in [1e-12, 1]");
+  expectError([](FusionParameters& p) { p.process_noise = 1e308; }, "process_noise", "in [0, 1]");
   expectError([](FusionParameters& p) { p.prior_mean = -0.1; }, "prior_mean", "in [0, 1]");
   expectError([](FusionParameters& p) { p.prior_mean = 1.5; }, "prior_mean", "in [0, 1]");
   expectError([&](FusionParameters& p) { p.prior_mean = nan; }, "prior_mean", "in [0, 1]");
@@ -83,6 +89,13 @@ TEST(FusionParameters, BoundaryValuesAreAccepted)
   p.slow_threshold = 0.0;
   p.brake_threshold = 0.0;
   p.process_noise = 0.0;
+  p.prior_std = 1e-6;
+  p.epsilon = 1e-12;
+  EXPECT_NO_THROW(p.validate());
+  p.window = 1000000;
+  p.prior_std = 10.0;
+  p.epsilon = 1.0;
+  p.process_noise = 1.0;
   EXPECT_NO_THROW(p.validate());
   p.prior_mean = 1.0;
   p.threshold = 0.0;

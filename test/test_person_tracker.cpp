@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "reliability_fusion/camera/person_tracker.h"
 
 using namespace reliability_fusion;
@@ -94,4 +96,12 @@ TEST(PersonTracker, ReacquiresWithinTheGateAfterAShortOcclusion)
   EXPECT_TRUE(u.detected);
   EXPECT_EQ(u.track_id, 1u);
   EXPECT_EQ(u.index, 0);  // not the bigger newcomer
+}
+
+TEST(PersonTracker, ANonFiniteTargetFallsBackToTheAreaRule)
+{
+  PersonTracker t;
+  const auto u = t.update({ det(0, 0, 20, 40), det(100, 0, 50, 100) }, cv::Point2d(NAN, NAN));
+  EXPECT_TRUE(u.detected);
+  EXPECT_EQ(u.index, 1);
 }

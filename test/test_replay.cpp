@@ -227,6 +227,8 @@ TEST(Replay, BadOptionsFailWithAOneLineMessage)
     { "--prior-mean 2", "prior_mean = 2" },      { "--epsilon -1", "epsilon = -1" },
     { "--process-noise -0.1", "process_noise = -0.1" }, { "--threshold 1.5", "threshold = 1.5" },
     { "--threshold abc", "not a number" },       { "a.csv b.csv", "more than one input" },
+    { "--window 100000000000", "window = 100000000000" }, { "--prior-std 1e-170", "prior_std = 1e-170" },
+    { "--epsilon 1e-320", "epsilon = " },         { "--process-noise 1e308", "process_noise = 1e+308" },
   };
   for (const auto& c : cases)
   {

@@ -116,7 +116,7 @@ TEST(WindowedStatistics, BadConstructionNamesTheParameter)
   catch (const std::invalid_argument& e)
   {
     EXPECT_NE(std::string(e.what()).find("window"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find(">= 2"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("[2, 1000000]"), std::string::npos);
   }
   EXPECT_THROW(WindowedStatistics(5, 0.0), std::invalid_argument);
   EXPECT_THROW(WindowedStatistics(5, -1.0), std::invalid_argument);

@@ -47,6 +47,9 @@ private:
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
   std::optional<cv::Point2d> projectTarget(const std_msgs::Header& image_header, const cv::Size& image_size);
 
+  // Declared first, destroyed last: callbacks still running during destruction may lock them.
+  mutable std::mutex mutex_;
+  std::mutex connect_mutex_;
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   std::string name_;
@@ -68,10 +71,8 @@ private:
   bool have_camera_info_ = false;
   geometry_msgs::PointStamped::ConstPtr target_;
   sensor_msgs::ImageConstPtr last_image_;
-  mutable std::mutex mutex_;
-  std::mutex connect_mutex_;
   // counters
-  std::uint64_t frames_ = 0, detected_frames_ = 0, bad_images_ = 0, tf_failures_ = 0, associated_ = 0;
+  std::uint64_t frames_ = 0, detected_frames_ = 0, bad_images_ = 0, tf_failures_ = 0, associated_ = 0, bad_targets_ = 0;
   std::string last_bad_image_;
   double last_processing_ms_ = 0.0;
 };

@@ -106,6 +106,8 @@ public:
   std::uint64_t rejectedCount(std::size_t m) const { return rejected_.at(m); }
   std::uint64_t clampedCount(std::size_t m) const { return clamped_.at(m); }
   std::uint64_t stepCount() const { return steps_; }
+  /// Steps whose result was not finite (the prior was restarted and the step reported 1 = BRAKE).
+  std::uint64_t numericalResets() const { return numerical_resets_; }
   /// Samples added to modality m since the previous step.
   std::size_t newSamples(std::size_t m) const { return new_samples_.at(m); }
 
@@ -119,6 +121,7 @@ private:
   double prior_mean_ = 0.5;
   double prior_variance_ = 0.0025;
   std::uint64_t steps_ = 0;
+  std::uint64_t numerical_resets_ = 0;
 };
 
 }  // namespace reliability_fusion

@@ -7,13 +7,16 @@
 namespace reliability_fusion
 {
 
+/// Largest window accepted (memory: 8 bytes per sample and modality).
+constexpr std::size_t kMaxWindow = 1000000;
+
 struct FusionParameters
 {
-  std::size_t window = 5;        ///< W: samples per modality window, >= 2
+  std::size_t window = 5;        ///< W: samples per modality window, in [2, 1e6]
   double prior_mean = 0.5;       ///< mu_p at start (and after a reset), in [0, 1]
-  double prior_std = 0.05;       ///< sigma_p at start (and after a reset), > 0
-  double epsilon = 1e-6;         ///< added to every window variance, > 0
-  double process_noise = 0.0;    ///< q: added to the prior variance before each step, >= 0 (0 = thesis)
+  double prior_std = 0.05;       ///< sigma_p at start (and after a reset), in [1e-6, 10]
+  double epsilon = 1e-6;         ///< added to every window variance, in [1e-12, 1]
+  double process_noise = 0.0;    ///< q: added to the prior variance before each step, in [0, 1] (0 = thesis)
   double threshold = 0.75;       ///< theta of eq. 12, in [0, 1]
   double slow_threshold = 0.3;   ///< graded level "slow down", in [0, 1]
   double brake_threshold = 0.7;  ///< graded level "brake", in [slow_threshold, 1]

@@ -74,6 +74,9 @@ private:
     std::uint64_t clamped = 0;
     std::uint64_t not_detected = 0;
     std::uint64_t tf_failures = 0;
+    std::uint64_t rejected_stamp = 0;   ///< stamps too far in the future
+    std::uint64_t out_of_order = 0;     ///< slightly older than the previous one: dropped
+    std::uint64_t bad_positions = 0;
     double rate = 0.0;             ///< messages per second, measured at each diagnostics update
     bool stale = true;
     bool present = false;          ///< used at the last step
@@ -86,6 +89,9 @@ private:
   void resetAfterTimeJump(const std::string& why);
   bool transformPosition(Modality& modality, const ModalityScore& msg);
 
+  // Declared first, destroyed last: callbacks still running during destruction may lock them.
+  boost::recursive_mutex reconfigure_mutex_;
+  std::recursive_mutex mutex_;
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   std::string name_;
@@ -101,8 +107,6 @@ private:
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   std::unique_ptr<dynamic_reconfigure::Server<FusionConfig>> reconfigure_server_;
-  boost::recursive_mutex reconfigure_mutex_;
-  std::recursive_mutex mutex_;
 };
 
 }  // namespace reliability_fusion

@@ -1,6 +1,7 @@
 #include "reliability_fusion/camera/camera_scorer.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -86,6 +87,34 @@ void CameraScorerParameters::validate() const
     if (h->stride < 1 || h->stride > 64)
       throw std::invalid_argument(parameterError("hog_stride", std::to_string(h->stride), "in [1, 64]"));
   }
+  for (const HogParameters* h : { &hog, &hog_daimler })
+  {
+    if (!std::isfinite(h->offset))
+      throw std::invalid_argument(parameterError("hog_offset", h->offset, "a finite number"));
+    if (!std::isfinite(h->hit_threshold) || !std::isfinite(h->region_hit_threshold))
+      throw std::invalid_argument(parameterError("hog_hit_threshold", h->hit_threshold, "a finite number"));
+  }
+  for (const CascadeParameters* c : { &upperbody, &face })
+  {
+    if (!(c->gain > 0.0) || !std::isfinite(c->gain))
+      throw std::invalid_argument(parameterError(c->name + "_gain", c->gain, "finite and > 0"));
+    if (!std::isfinite(c->offset))
+      throw std::invalid_argument(parameterError(c->name + "_offset", c->offset, "a finite number"));
+    if (!(c->scale > 1.0 && c->scale <= 2.0))
+      throw std::invalid_argument(parameterError(c->name + "_scale", c->scale, "in (1, 2]"));
+    if (c->min_size < 4 || c->min_neighbors < 0)
+      throw std::invalid_argument(parameterError(c->name + "_min_size", std::to_string(c->min_size), "an integer >= 4"));
+    if (!(c->detect_scale > 0.0 && c->detect_scale <= 1.0) || !(c->body_height_ratio > 0.0) ||
+        !(c->body_width_ratio > 0.0) || !(c->max_size_ratio > 0.0))
+      throw std::invalid_argument(parameterError(c->name + "_detect_scale", c->detect_scale, "in (0, 1] (and box ratios > 0)"));
+  }
+  if (dnn.person_class < 0)
+    throw std::invalid_argument(parameterError("dnn_class", std::to_string(dnn.person_class), "an integer >= 0"));
+  if (!(dnn.scale > 0.0) || !std::isfinite(dnn.scale))
+    throw std::invalid_argument(parameterError("dnn_scale", dnn.scale, "finite and > 0"));
+  if (dnn.input_width < 1 || dnn.input_height < 1)
+    throw std::invalid_argument(parameterError("dnn_width", std::to_string(dnn.input_width) + "x" +
+                                               std::to_string(dnn.input_height), "integers >= 1 (dnn_width, dnn_height)"));
   if (!(upperbody.gain > 0.0))
     throw std::invalid_argument(parameterError("cascade_gain", upperbody.gain, "> 0"));
   if (!(upperbody.scale > 1.0 && upperbody.scale <= 2.0))
@@ -95,7 +124,7 @@ void CameraScorerParameters::validate() const
 }
 
 cv::Mat imageToBgr(const std::string& encoding, int width, int height, std::size_t step, const std::uint8_t* data,
-                   std::size_t size, bool* copied)
+                   std::size_t size, bool* copied, bool big_endian)
 {
   int type = -1, code = -1, bytes = 0;
   if (encoding == "bgr8")
@@ -149,6 +178,10 @@ cv::Mat imageToBgr(const std::string& encoding, int width, int height, std::size
                                 std::to_string(static_cast<std::size_t>(width) * bytes) + " and height x step = " +
                                 std::to_string(step * static_cast<std::size_t>(height)) + ")");
   }
+  if (bytes == 2 && step % 2 != 0)
+  {
+    throw std::invalid_argument("malformed image: mono16 step " + std::to_string(step) + " is not a multiple of 2");
+  }
   // A header on the caller's buffer: no copy for bgr8.
   const cv::Mat wrapped(height, width, type, const_cast<std::uint8_t*>(data), step);
   if (copied)
@@ -160,8 +193,21 @@ cv::Mat imageToBgr(const std::string& encoding, int width, int height, std::size
   cv::Mat out;
   if (encoding == "mono16")
   {
+    cv::Mat sixteen = wrapped;
+    const std::uint16_t probe = 1;
+    const bool host_big_endian = *reinterpret_cast<const std::uint8_t*>(&probe) == 0;
+    if (big_endian != host_big_endian)
+    {
+      sixteen = wrapped.clone();
+      for (int r = 0; r < sixteen.rows; ++r)
+      {
+        auto* row = sixteen.ptr<std::uint16_t>(r);
+        for (int c = 0; c < sixteen.cols; ++c)
+          row[c] = static_cast<std::uint16_t>((row[c] >> 8) | (row[c] << 8));
+      }
+    }
     cv::Mat eight;
-    wrapped.convertTo(eight, CV_8U, 1.0 / 256.0);
+    sixteen.convertTo(eight, CV_8U, 1.0 / 256.0);
     cv::cvtColor(eight, out, cv::COLOR_GRAY2BGR);
     return out;
   }
@@ -236,7 +282,10 @@ CameraScore CameraScorer::process(const cv::Mat& image, const std::optional<cv::
     h = std::max(h, 1.25 * min_size_.height);
     const cv::Point2d c(p.x + p.width / 2.0, p.y + p.height / 2.0);
     const cv::Rect roi = cv::Rect(cvFloor(c.x - w / 2), cvFloor(c.y - h / 2), cvCeil(w), cvCeil(h)) & full;
-    detections = ensemble_.detect(small, roi, p.height < parameters_.close_height * small.rows);
+    if (roi.area() == 0)
+      full_scan = true;  // the prediction has left the frame
+    else
+      detections = ensemble_.detect(small, roi, p.height < parameters_.close_height * small.rows);
     // A miss in the region: the tracker coasts on its prediction; the whole frame is scanned
     // at the next periodic scan, or as soon as the track is lost.
   }

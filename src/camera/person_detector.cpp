@@ -159,7 +159,8 @@ DnnDetector::DnnDetector(const DnnParameters& parameters) : parameters_(paramete
   }
   if (parameters_.input_width < 1 || parameters_.input_height < 1)
   {
-    throw std::invalid_argument("dnn_input_width/height must be >= 1");
+    throw std::invalid_argument("dnn_width = " + std::to_string(parameters_.input_width) + ", dnn_height = " +
+                                std::to_string(parameters_.input_height) + " are out of range: both must be >= 1");
   }
 }
 
@@ -211,6 +212,10 @@ std::vector<Detection> DnnDetector::detect(const cv::Mat& image, const cv::Rect&
 // ---- Ensemble ----------------------------------------------------------------------------------
 std::vector<Detection> nonMaximumSuppression(std::vector<Detection> detections, double iou_threshold)
 {
+  // NaN scores never reach here (members produce finite scores from finite parameters); drop any.
+  detections.erase(std::remove_if(detections.begin(), detections.end(),
+                                  [](const Detection& d) { return !std::isfinite(d.score) || d.box.area() <= 0; }),
+                   detections.end());
   std::stable_sort(detections.begin(), detections.end(),
                    [](const Detection& a, const Detection& b) { return a.score > b.score; });
   std::vector<Detection> kept;

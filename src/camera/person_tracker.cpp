@@ -84,7 +84,7 @@ TrackUpdate PersonTracker::update(const std::vector<Detection>& detections, cons
     for (std::size_t i = 0; i < detections.size(); ++i)
     {
       const Detection& d = detections[i];
-      if (d.score < parameters_.start_score)
+      if (!(d.score >= parameters_.start_score))  // also skips a NaN score
         continue;
       double key;
       if (target)
@@ -98,6 +98,8 @@ TrackUpdate PersonTracker::update(const std::vector<Detection>& detections, cons
         // largest = nearest; only what is inside the frame counts
         key = frame.area() > 0 ? (d.box & cv::Rect2d(0, 0, frame.width, frame.height)).area() : d.box.area();
       }
+      if (!std::isfinite(key))
+        key = d.box.area();  // a non-finite target: fall back to the area rule
       if (key > best_key)
       {
         best_key = key;

@@ -159,6 +159,7 @@ FusionResult FusionCore::step(const std::vector<bool>& delivered)
 
   result.fused = numerator / denominator;
   result.variance = 1.0 / denominator;
+  bool numerical_failure = false;
   result.prior_weight = prior_precision / denominator;
   for (auto& r : result.modalities)
   {
@@ -166,6 +167,19 @@ FusionResult FusionCore::step(const std::vector<bool>& delivered)
     {
       r.weight = (1.0 / r.variance) / denominator;
     }
+  }
+  if (!std::isfinite(result.fused) || !std::isfinite(result.variance) || !(result.variance > 0.0))
+  {
+    // Cannot happen within the validated parameter ranges; fail safe if it does: restart the
+    // prior, count it, and report the fused score as 1 (BRAKE), never a NaN that reads as CLEAR.
+    ++numerical_resets_;
+    resetPrior();
+    result.fused = 1.0;
+    result.variance = prior_variance_;
+    numerical_failure = true;
+    result.prior_weight = 1.0;
+    for (auto& r : result.modalities)
+      r.weight = 0.0;
   }
   if (baseline_count > 0)
   {
@@ -176,8 +190,11 @@ FusionResult FusionCore::step(const std::vector<bool>& delivered)
   result.level = levelOf(result.fused, parameters_.slow_threshold, parameters_.brake_threshold);
 
   // Prior update, eqs. 10-11.
-  prior_mean_ = result.fused;
-  prior_variance_ = result.variance;
+  if (!numerical_failure)
+  {
+    prior_mean_ = result.fused;
+    prior_variance_ = result.variance;
+  }
   return result;
 }
 

@@ -32,22 +32,24 @@ void requireUnit(const char* name, double value)
 
 void FusionParameters::validate() const
 {
-  if (window < 2)
+  if (window < 2 || window > kMaxWindow)
   {
-    throw std::invalid_argument(parameterError("window", std::to_string(window), "an integer >= 2"));
+    throw std::invalid_argument(parameterError("window", std::to_string(window), "an integer in [2, 1000000]"));
   }
   requireUnit("prior_mean", prior_mean);
-  if (!(prior_std > 0.0) || !std::isfinite(prior_std))
+  // Bounds keep every precision finite: a variance that underflows to 0 or overflows to inf
+  // would make the fused score NaN.
+  if (!(prior_std >= 1e-6 && prior_std <= 10.0))
   {
-    throw std::invalid_argument(parameterError("prior_std", prior_std, "finite and > 0"));
+    throw std::invalid_argument(parameterError("prior_std", prior_std, "in [1e-6, 10] (> 0)"));
   }
-  if (!(epsilon > 0.0) || !std::isfinite(epsilon))
+  if (!(epsilon >= 1e-12 && epsilon <= 1.0))
   {
-    throw std::invalid_argument(parameterError("epsilon", epsilon, "finite and > 0"));
+    throw std::invalid_argument(parameterError("epsilon", epsilon, "in [1e-12, 1] (> 0)"));
   }
-  if (!(process_noise >= 0.0) || !std::isfinite(process_noise))
+  if (!(process_noise >= 0.0 && process_noise <= 1.0))
   {
-    throw std::invalid_argument(parameterError("process_noise", process_noise, "finite and >= 0"));
+    throw std::invalid_argument(parameterError("process_noise", process_noise, "in [0, 1] (>= 0)"));
   }
   requireUnit("threshold", threshold);
   requireUnit("slow_threshold", slow_threshold);

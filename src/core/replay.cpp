@@ -318,7 +318,7 @@ int replayMain(const std::vector<std::string>& args, std::istream& in, std::ostr
   {
     options = parseReplayArguments(args);
   }
-  catch (const std::invalid_argument& e)
+  catch (const std::exception& e)
   {
     err << "replay: " << e.what() << "\n";
     return 2;
@@ -357,7 +357,7 @@ int replayMain(const std::vector<std::string>& args, std::istream& in, std::ostr
     }
     err << "\n";
   }
-  catch (const std::runtime_error& e)
+  catch (const std::exception& e)
   {
     out.flush();
     err << "replay: " << source << ": " << e.what() << "\n";

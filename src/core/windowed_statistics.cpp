@@ -19,9 +19,10 @@ std::size_t defaultResumInterval(std::size_t window)
 WindowedStatistics::WindowedStatistics(std::size_t window, double epsilon, std::size_t resum_interval)
   : capacity_(window), epsilon_(epsilon), resum_interval_(resum_interval)
 {
-  if (window < 2)
+  if (window < 2 || window > 1000000)
   {
-    throw std::invalid_argument("window = " + std::to_string(window) + " is out of range: window must be >= 2");
+    throw std::invalid_argument("window = " + std::to_string(window) +
+                                " is out of range: window must be an integer in [2, 1000000]");
   }
   if (!(epsilon > 0.0) || !std::isfinite(epsilon))
   {

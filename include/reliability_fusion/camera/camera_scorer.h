@@ -52,8 +52,9 @@ struct CameraScore
 /// Accepted encodings: bgr8, rgb8, bgra8, rgba8, mono8, mono16. Throws std::invalid_argument
 /// with a clear message on an unknown encoding, an empty image or a data size that does not
 /// match height x step (step >= width x bytes per pixel).
+/// `big_endian`: the byte order of 16-bit pixels (sensor_msgs/Image.is_bigendian).
 cv::Mat imageToBgr(const std::string& encoding, int width, int height, std::size_t step, const std::uint8_t* data,
-                   std::size_t size, bool* copied = nullptr);
+                   std::size_t size, bool* copied = nullptr, bool big_endian = false);
 
 class CameraScorer
 {
