@@ -26,6 +26,7 @@ find_package(catkin REQUIRED COMPONENTS
   image_geometry cv_bridge)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc objdetect dnn imgcodecs videoio)
+find_package(PCL REQUIRED COMPONENTS common filters segmentation search kdtree sample_consensus)
 
 add_message_files(FILES ModalityScore.msg ModalityState.msg FusedScore.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
@@ -33,7 +34,8 @@ generate_dynamic_reconfigure_options(cfg/Fusion.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES reliability_fusion_core reliability_fusion_camera reliability_fusion_ros reliability_fusion_camera_ros
+  LIBRARIES reliability_fusion_core reliability_fusion_camera reliability_fusion_cloud reliability_fusion_ros
+            reliability_fusion_camera_ros
   CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs diagnostic_updater dynamic_reconfigure tf2_ros
                  message_runtime
   DEPENDS EIGEN3)
@@ -62,6 +64,17 @@ add_library(reliability_fusion_camera
 target_include_directories(reliability_fusion_camera SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(reliability_fusion_camera ${OpenCV_LIBS})
 target_compile_options(reliability_fusion_camera PRIVATE ${RF_WARNINGS} -Wno-deprecated-copy)
+
+# ---- ROS-free point-cloud scorer: PCL inside src/cloud/cloud_scorer.cpp only --------------------
+add_library(reliability_fusion_cloud
+  src/cloud/cloud_scorer.cpp
+  src/cloud/synthetic_scene.cpp
+  src/core/fusion_parameters.cpp)
+target_include_directories(reliability_fusion_cloud SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
+target_include_directories(reliability_fusion_cloud SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(reliability_fusion_cloud PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(reliability_fusion_cloud ${PCL_LIBRARIES})
+target_compile_options(reliability_fusion_cloud PRIVATE ${RF_WARNINGS})
 
 add_executable(score_video src/tools/score_video_main.cpp)
 target_link_libraries(score_video reliability_fusion_camera)
@@ -101,11 +114,16 @@ add_executable(fusion_benchmark bench/fusion_benchmark.cpp)
 target_link_libraries(fusion_benchmark reliability_fusion_core)
 target_compile_options(fusion_benchmark PRIVATE ${RF_WARNINGS})
 
+add_executable(cloud_benchmark bench/cloud_benchmark.cpp)
+target_link_libraries(cloud_benchmark reliability_fusion_cloud)
+target_compile_options(cloud_benchmark PRIVATE ${RF_WARNINGS})
+
 add_executable(camera_benchmark bench/camera_benchmark.cpp)
 target_link_libraries(camera_benchmark reliability_fusion_camera)
 target_compile_options(camera_benchmark PRIVATE ${RF_WARNINGS})
 
-install(TARGETS reliability_fusion_core reliability_fusion_camera reliability_fusion_ros reliability_fusion_camera_ros
+install(TARGETS reliability_fusion_core reliability_fusion_camera reliability_fusion_cloud reliability_fusion_ros
+  reliability_fusion_camera_ros
   reliability_fusion_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -137,8 +155,12 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} reliability_fusion_camera)
   endforeach()
+  foreach(t test_cloud_scorer test_synthetic_scene)
+    catkin_add_gtest(${t} test/${t}.cpp)
+    target_link_libraries(${t} reliability_fusion_cloud)
+  endforeach()
   foreach(t test_windowed_statistics test_fusion_parameters test_fusion_core test_position_fusion test_replay
-            test_person_detector test_person_tracker test_camera_scorer)
+            test_person_detector test_person_tracker test_camera_scorer test_cloud_scorer test_synthetic_scene)
     target_compile_options(${t} PRIVATE ${RF_WARNINGS})
     target_link_libraries(${t} gtest_main)
   endforeach()
