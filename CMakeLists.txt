@@ -12,8 +12,12 @@ if(NOT CMAKE_BUILD_TYPE)
   add_dependencies(test_camera_scorer_interfaces ${PROJECT_NAME}_generate_messages_cpp reliability_fusion_nodelets
                    camera_scorer_node)
   add_rostest_gtest(test_camera_zero_copy test/camera_zero_copy.test test/test_camera_zero_copy.cpp)
-  target_link_libraries(test_camera_zero_copy reliability_fusion_camera_ros ${catkin_LIBRARIES})
-  foreach(t test_camera_scorer_interfaces test_camera_zero_copy)
+  target_link_libraries(test_camera_zero_copy reliability_fusion_camera_ros reliability_fusion_cloud_ros ${catkin_LIBRARIES})
+  add_rostest_gtest(test_cloud_scorer_interfaces test/cloud_scorer.test test/test_cloud_scorer_interfaces.cpp)
+  target_link_libraries(test_cloud_scorer_interfaces reliability_fusion_cloud ${catkin_LIBRARIES})
+  add_dependencies(test_cloud_scorer_interfaces ${PROJECT_NAME}_generate_messages_cpp reliability_fusion_nodelets
+                   cloud_scorer_node)
+  foreach(t test_camera_scorer_interfaces test_camera_zero_copy test_cloud_scorer_interfaces)
     target_compile_options(${t} PRIVATE ${RF_WARNINGS})
   endforeach()
 endif()
@@ -22,11 +26,11 @@ set(RF_WARNINGS -Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib std_msgs geometry_msgs diagnostic_msgs diagnostic_updater
-  dynamic_reconfigure tf2 tf2_ros tf2_geometry_msgs message_generation sensor_msgs image_transport
+  dynamic_reconfigure tf2 tf2_ros tf2_geometry_msgs tf2_eigen message_generation sensor_msgs image_transport
   image_geometry cv_bridge)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc objdetect dnn imgcodecs videoio)
-find_package(PCL REQUIRED COMPONENTS common filters segmentation search kdtree sample_consensus)
+find_package(PCL REQUIRED COMPONENTS common filters segmentation search kdtree sample_consensus io)
 
 add_message_files(FILES ModalityScore.msg ModalityState.msg FusedScore.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
@@ -35,7 +39,7 @@ generate_dynamic_reconfigure_options(cfg/Fusion.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES reliability_fusion_core reliability_fusion_camera reliability_fusion_cloud reliability_fusion_ros
-            reliability_fusion_camera_ros
+            reliability_fusion_camera_ros reliability_fusion_cloud_ros
   CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs diagnostic_updater dynamic_reconfigure tf2_ros
                  message_runtime
   DEPENDS EIGEN3)
@@ -76,6 +80,11 @@ target_compile_definitions(reliability_fusion_cloud PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(reliability_fusion_cloud ${PCL_LIBRARIES})
 target_compile_options(reliability_fusion_cloud PRIVATE ${RF_WARNINGS})
 
+add_executable(score_clouds src/tools/score_clouds_main.cpp)
+target_include_directories(score_clouds SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(score_clouds reliability_fusion_cloud ${PCL_LIBRARIES})
+target_compile_options(score_clouds PRIVATE ${RF_WARNINGS})
+
 add_executable(score_video src/tools/score_video_main.cpp)
 target_link_libraries(score_video reliability_fusion_camera)
 target_compile_options(score_video PRIVATE ${RF_WARNINGS})
@@ -97,13 +106,24 @@ add_dependencies(reliability_fusion_camera_ros ${PROJECT_NAME}_generate_messages
 target_link_libraries(reliability_fusion_camera_ros reliability_fusion_camera ${catkin_LIBRARIES})
 target_compile_options(reliability_fusion_camera_ros PRIVATE ${RF_WARNINGS})
 
-add_library(reliability_fusion_nodelets src/nodelets/fusion_nodelet.cpp src/nodelets/camera_scorer_nodelet.cpp)
-target_link_libraries(reliability_fusion_nodelets reliability_fusion_ros reliability_fusion_camera_ros ${catkin_LIBRARIES})
+add_library(reliability_fusion_cloud_ros src/cloud_scorer_ros.cpp)
+add_dependencies(reliability_fusion_cloud_ros ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(reliability_fusion_cloud_ros reliability_fusion_cloud ${catkin_LIBRARIES})
+target_compile_options(reliability_fusion_cloud_ros PRIVATE ${RF_WARNINGS})
+
+add_library(reliability_fusion_nodelets src/nodelets/fusion_nodelet.cpp src/nodelets/camera_scorer_nodelet.cpp
+  src/nodelets/cloud_scorer_nodelet.cpp)
+target_link_libraries(reliability_fusion_nodelets reliability_fusion_ros reliability_fusion_camera_ros
+  reliability_fusion_cloud_ros ${catkin_LIBRARIES})
 target_compile_options(reliability_fusion_nodelets PRIVATE ${RF_WARNINGS})
 
 add_executable(camera_scorer_node src/nodes/camera_scorer_node.cpp)
 target_link_libraries(camera_scorer_node reliability_fusion_camera_ros ${catkin_LIBRARIES})
 target_compile_options(camera_scorer_node PRIVATE ${RF_WARNINGS})
+
+add_executable(cloud_scorer_node src/nodes/cloud_scorer_node.cpp)
+target_link_libraries(cloud_scorer_node reliability_fusion_cloud_ros ${catkin_LIBRARIES})
+target_compile_options(cloud_scorer_node PRIVATE ${RF_WARNINGS})
 
 add_executable(fusion_node src/nodes/fusion_node.cpp)
 target_link_libraries(fusion_node reliability_fusion_ros ${catkin_LIBRARIES})
@@ -123,12 +143,12 @@ target_link_libraries(camera_benchmark reliability_fusion_camera)
 target_compile_options(camera_benchmark PRIVATE ${RF_WARNINGS})
 
 install(TARGETS reliability_fusion_core reliability_fusion_camera reliability_fusion_cloud reliability_fusion_ros
-  reliability_fusion_camera_ros
+  reliability_fusion_camera_ros reliability_fusion_cloud_ros
   reliability_fusion_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS replay score_video evaluate fusion_node camera_scorer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS replay score_video score_clouds evaluate fusion_node camera_scorer_node cloud_scorer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -178,8 +198,12 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_camera_scorer_interfaces ${PROJECT_NAME}_generate_messages_cpp reliability_fusion_nodelets
                    camera_scorer_node)
   add_rostest_gtest(test_camera_zero_copy test/camera_zero_copy.test test/test_camera_zero_copy.cpp)
-  target_link_libraries(test_camera_zero_copy reliability_fusion_camera_ros ${catkin_LIBRARIES})
-  foreach(t test_camera_scorer_interfaces test_camera_zero_copy)
+  target_link_libraries(test_camera_zero_copy reliability_fusion_camera_ros reliability_fusion_cloud_ros ${catkin_LIBRARIES})
+  add_rostest_gtest(test_cloud_scorer_interfaces test/cloud_scorer.test test/test_cloud_scorer_interfaces.cpp)
+  target_link_libraries(test_cloud_scorer_interfaces reliability_fusion_cloud ${catkin_LIBRARIES})
+  add_dependencies(test_cloud_scorer_interfaces ${PROJECT_NAME}_generate_messages_cpp reliability_fusion_nodelets
+                   cloud_scorer_node)
+  foreach(t test_camera_scorer_interfaces test_camera_zero_copy test_cloud_scorer_interfaces)
     target_compile_options(${t} PRIVATE ${RF_WARNINGS})
   endforeach()
 endif()

@@ -7,4 +7,8 @@
          base_class_type="nodelet::Nodelet">
     <description>Scores the tracked person in a camera stream: sensor_msgs/Image in, ModalityScore out.</description>
   </class>
+  <class name="reliability_fusion/CloudScorerNodelet" type="reliability_fusion::CloudScorerNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Scores the tracked person in LiDAR or depth clouds: PointCloud2 in, ModalityScore and target out.</description>
+  </class>
 </library>

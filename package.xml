@@ -23,6 +23,7 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
+  <depend>tf2_eigen</depend>
   <depend>eigen</depend>
   <depend>sensor_msgs</depend>
   <depend>image_transport</depend>

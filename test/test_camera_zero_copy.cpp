@@ -10,6 +10,9 @@
 
 #include "reliability_fusion/ModalityScore.h"
 #include "reliability_fusion/camera_scorer_ros.h"
+#include "reliability_fusion/cloud_scorer_ros.h"
+
+#include <sensor_msgs/point_cloud2_iterator.h>
 
 TEST(CameraZeroCopy, TheScorerReceivesThePublishedObject)
 {
@@ -43,6 +46,35 @@ TEST(CameraZeroCopy, TheScorerReceivesThePublishedObject)
     EXPECT_EQ(scorer.lastImage().get(), img.get()) << "the scorer got a copy of image " << i;
     EXPECT_EQ(scorer.lastImage()->data.data(), img->data.data());
   }
+}
+
+TEST(CloudZeroCopy, TheScorerReceivesThePublishedObject)
+{
+  ros::NodeHandle nh("cloud_zero_copy");
+  ros::NodeHandle pnh("~cloud");
+  pnh.setParam("base_frame", std::string(""));
+  reliability_fusion::CloudScorerRos scorer(nh, pnh, "zero_copy_cloud_scorer");
+  scorer.initialize();
+  std::atomic<int> scores{ 0 };
+  ros::Subscriber sub = nh.subscribe<reliability_fusion::ModalityScore>(
+      "score", 10, [&](const reliability_fusion::ModalityScore::ConstPtr&) { ++scores; });
+  ros::Publisher pub = nh.advertise<sensor_msgs::PointCloud2>("points", 10);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (pub.getNumSubscribers() == 0 && ros::WallTime::now() < deadline)
+    ros::WallDuration(0.05).sleep();
+  ASSERT_EQ(pub.getNumSubscribers(), 1u);
+  sensor_msgs::PointCloud2::Ptr cloud(new sensor_msgs::PointCloud2);
+  cloud->header.stamp = ros::Time::now();
+  cloud->header.frame_id = "lidar";
+  sensor_msgs::PointCloud2Modifier m(*cloud);
+  m.setPointCloud2FieldsByString(1, "xyz");
+  m.resize(1000);
+  pub.publish(cloud);
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(5.0);
+  while (scores == 0 && ros::WallTime::now() < until)
+    ros::WallDuration(0.01).sleep();
+  ASSERT_GT(scores, 0);
+  EXPECT_EQ(scorer.lastCloud().get(), cloud.get()) << "the scorer got a copy of the cloud";
 }
 
 int main(int argc, char** argv)
