@@ -38,5 +38,6 @@
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+    <nodelet plugin="${prefix}/test/test_nodelets.xml"/>
   </export>
 </package>
