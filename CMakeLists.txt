@@ -35,7 +35,7 @@ set(RF_WARNINGS -Wall -Wextra -Wpedantic)
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib std_msgs geometry_msgs diagnostic_msgs diagnostic_updater
   dynamic_reconfigure tf2 tf2_ros tf2_geometry_msgs tf2_eigen message_generation sensor_msgs image_transport
-  image_geometry cv_bridge)
+  image_geometry cv_bridge rosbag)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc objdetect dnn imgcodecs videoio)
 find_package(PCL REQUIRED COMPONENTS common filters segmentation search kdtree sample_consensus io)
@@ -90,7 +90,9 @@ target_compile_options(reliability_fusion_cloud PRIVATE ${RF_WARNINGS})
 
 add_executable(score_clouds src/tools/score_clouds_main.cpp)
 target_include_directories(score_clouds SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_link_libraries(score_clouds reliability_fusion_cloud ${PCL_LIBRARIES})
+target_link_libraries(score_clouds reliability_fusion_cloud reliability_fusion_cloud_ros ${PCL_LIBRARIES}
+  ${catkin_LIBRARIES})
+add_dependencies(score_clouds ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_options(score_clouds PRIVATE ${RF_WARNINGS})
 
 add_executable(score_video src/tools/score_video_main.cpp)

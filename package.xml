@@ -29,11 +29,11 @@
   <depend>image_transport</depend>
   <depend>image_geometry</depend>
   <depend>cv_bridge</depend>
+  <depend>rosbag</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
 
   <test_depend>rostest</test_depend>
-  <test_depend>rosbag</test_depend>
   <test_depend>gtest</test_depend>
 
   <export>

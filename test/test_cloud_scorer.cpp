@@ -262,3 +262,26 @@ TEST(CloudScorer, ParametersAreValidated)
   expectError([](CloudScorerParameters& p) { p.ground_sample = 5; }, "ground_sample");
   EXPECT_NO_THROW(CloudScorer ok{ CloudScorerParameters() });
 }
+
+TEST(CloudScorer, PeopleShoulderToShoulderAreSplitAtTheirHeads)
+{
+  SyntheticScene s;
+  s.addPerson(5.0f, -0.3f);
+  s.addPerson(5.0f, 0.3f);  // 0.6 m apart: one connected cluster
+  CloudScorerParameters p;
+  CloudScorer scorer(p);
+  const CloudScore r = scorer.process(scan(s));
+  const ClusterScore* a = clusterNear(r, 5.0f, -0.3f);
+  const ClusterScore* b = clusterNear(r, 5.0f, 0.3f);
+  ASSERT_TRUE(a && b);
+  EXPECT_NE(a, b) << "one cluster for two people";
+  EXPECT_GT(a->score, 0.5f);
+  EXPECT_GT(b->score, 0.5f);
+  p.split_extent = 0.0f;  // without splitting: one wide cluster that does not look like a person
+  CloudScorer unsplit(p);
+  const CloudScore u = unsplit.process(scan(s));
+  const ClusterScore* m = clusterNear(u, 5.0f, 0.0f);
+  ASSERT_TRUE(m);
+  EXPECT_GT(m->extent, 0.9f);
+  EXPECT_LT(m->score, 0.5f);
+}

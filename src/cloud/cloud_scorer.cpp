@@ -45,6 +45,8 @@ void CloudScorerParameters::validate() const
   if (!(ground_max_tilt_deg > 0.0f && ground_max_tilt_deg < 90.0f))
     throw std::invalid_argument(parameterError("ground_max_tilt_deg", ground_max_tilt_deg, "in (0, 90)"));
   positive("cluster_tolerance", cluster_tolerance);
+  if (!(split_extent >= 0.0f) || !(split_peak_distance > 0.0f) || !(split_dip >= 0.0f))
+    throw std::invalid_argument(parameterError("split_extent", split_extent, ">= 0 (with split_peak_distance > 0, split_dip >= 0)"));
   if (min_cluster_points < 1 || max_cluster_points < min_cluster_points)
     throw std::invalid_argument(parameterError("min_cluster_points", std::to_string(min_cluster_points),
                                                "an integer in [1, max_cluster_points]"));
@@ -228,48 +230,63 @@ CloudScore CloudScorer::process(const std::vector<Eigen::Vector3f>& input,
     std::size_t best_inliers = 0;
     for (const auto& axis : axes)
     {
-      pcl::SACSegmentation<pcl::PointXYZ> seg;
-      seg.setOptimizeCoefficients(true);
-      seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-      seg.setMethodType(pcl::SAC_RANSAC);
-      seg.setAxis(axis);
-      seg.setEpsAngle(p.ground_max_tilt_deg * static_cast<float>(M_PI) / 180.0f);
-      seg.setDistanceThreshold(p.ground_tolerance);
-      seg.setMaxIterations(1000);
-      seg.setInputCloud(sample);
-      pcl::PointIndices inliers;
-      pcl::ModelCoefficients coefficients;
-      seg.segment(inliers, coefficients);
-      if (coefficients.values.size() != 4 || inliers.indices.size() < sample->size() / 20)
-        continue;
-      Eigen::Vector3f n(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
-      float d = coefficients.values[3];
-      const float norm = n.norm();
-      if (norm < 1e-6f)
-        continue;
-      n /= norm;
-      d /= norm;
-      float sensor_height = n.dot(origin) + d;
-      if (sensor_height < 0.0f)
+      // The best plane near the axis may be a table or a bench: drop its points and try again,
+      // up to three planes; the ground is a plausible plane with (almost) nothing below it.
+      pcl::PointCloud<pcl::PointXYZ>::Ptr remaining(new pcl::PointCloud<pcl::PointXYZ>(*sample));
+      for (int attempt = 0; attempt < 3 && remaining->size() >= 30; ++attempt)
       {
-        n = -n;
-        d = -d;
-        sensor_height = -sensor_height;
-      }
-      // the ground is below the sensor, and most points are above it
-      if (sensor_height < 0.05f || sensor_height > 5.0f)
-        continue;
-      std::size_t below = 0;
-      for (const auto& q : *sample)
-        below += n.dot(q.getVector3fMap()) + d < -3.0f * p.ground_tolerance ? 1 : 0;
-      if (below > sample->size() / 10)
-        continue;  // a wall or a ceiling with points behind it
-      if (inliers.indices.size() > best_inliers)
-      {
-        best_inliers = inliers.indices.size();
-        up = n;
-        offset = d;
-        ground = true;
+        pcl::SACSegmentation<pcl::PointXYZ> seg;
+        seg.setOptimizeCoefficients(true);
+        seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+        seg.setMethodType(pcl::SAC_RANSAC);
+        seg.setAxis(axis);
+        seg.setEpsAngle(p.ground_max_tilt_deg * static_cast<float>(M_PI) / 180.0f);
+        seg.setDistanceThreshold(p.ground_tolerance);
+        seg.setMaxIterations(1000);
+        seg.setInputCloud(remaining);
+        pcl::PointIndices inliers;
+        pcl::ModelCoefficients coefficients;
+        seg.segment(inliers, coefficients);
+        if (coefficients.values.size() != 4 || inliers.indices.size() < std::max<std::size_t>(20, sample->size() / 200))
+          break;
+        Eigen::Vector3f n(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
+        float d = coefficients.values[3];
+        const float norm = n.norm();
+        bool plausible = norm > 1e-6f;
+        if (plausible)
+        {
+          n /= norm;
+          d /= norm;
+          float sensor_height = n.dot(origin) + d;
+          if (sensor_height < 0.0f)
+          {
+            n = -n;
+            d = -d;
+            sensor_height = -sensor_height;
+          }
+          std::size_t below = 0;
+          for (const auto& q : *sample)
+            below += n.dot(q.getVector3fMap()) + d < -3.0f * p.ground_tolerance ? 1 : 0;
+          // the ground is below the sensor, and (almost) nothing is below the ground
+          plausible = sensor_height >= 0.05f && sensor_height <= 5.0f && below <= sample->size() / 20;
+        }
+        if (plausible && inliers.indices.size() > best_inliers)
+        {
+          best_inliers = inliers.indices.size();
+          up = n;
+          offset = d;
+          ground = true;
+          break;
+        }
+        // drop this plane's points and look for another
+        std::vector<char> drop(remaining->size(), 0);
+        for (int i : inliers.indices)
+          drop[static_cast<std::size_t>(i)] = 1;
+        pcl::PointCloud<pcl::PointXYZ>::Ptr next(new pcl::PointCloud<pcl::PointXYZ>);
+        for (std::size_t i = 0; i < remaining->size(); ++i)
+          if (!drop[i])
+            next->push_back((*remaining)[i]);
+        remaining = next;
       }
     }
   }
@@ -376,6 +393,110 @@ CloudScore CloudScorer::process(const std::vector<Eigen::Vector3f>& input,
       if (size >= p.min_cluster_points && size <= p.max_cluster_points)
         clusters.push_back(std::move(component));
     }
+  }
+
+  // 5b. split clusters of people side by side at their head peaks
+  if (p.split_extent > 0.0f)
+  {
+    std::vector<pcl::PointIndices> split;
+    for (auto& idx : clusters)
+    {
+      // principal axis of the cluster on the ground plane
+      Eigen::Vector2f mean = Eigen::Vector2f::Zero();
+      std::vector<Eigen::Vector2f> uv;
+      uv.reserve(idx.indices.size());
+      for (int i : idx.indices)
+      {
+        const Eigen::Vector3f q = (*objects)[static_cast<std::size_t>(i)].getVector3fMap();
+        uv.emplace_back(forward.dot(q), left.dot(q));
+        mean += uv.back();
+      }
+      mean /= static_cast<float>(uv.size());
+      Eigen::Matrix2f cov = Eigen::Matrix2f::Zero();
+      for (const auto& a : uv)
+        cov += (a - mean) * (a - mean).transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2f> es(cov);
+      const Eigen::Vector2f axis = es.eigenvectors().col(1);  // largest eigenvalue
+      float lo = 1e9f, hi = -1e9f;
+      for (const auto& a : uv)
+      {
+        lo = std::min(lo, axis.dot(a - mean));
+        hi = std::max(hi, axis.dot(a - mean));
+      }
+      if (hi - lo <= p.split_extent)
+      {
+        split.push_back(std::move(idx));
+        continue;
+      }
+      // height profile: the highest point per 0.1 m bin along the axis
+      const float bin = 0.1f;
+      const int bins = static_cast<int>(std::ceil((hi - lo) / bin)) + 1;
+      std::vector<float> top(static_cast<std::size_t>(bins), -1e9f);
+      for (std::size_t k = 0; k < uv.size(); ++k)
+      {
+        const int b = static_cast<int>((axis.dot(uv[k] - mean) - lo) / bin);
+        top[static_cast<std::size_t>(b)] = std::max(top[static_cast<std::size_t>(b)],
+                                                    heights[static_cast<std::size_t>(idx.indices[k])]);
+      }
+      // peaks: local maxima high enough to be heads, far enough apart, with a dip between
+      std::vector<int> peaks;
+      for (int b = 0; b < bins; ++b)
+      {
+        const float t = top[static_cast<std::size_t>(b)];
+        if (t < p.top_min)
+          continue;
+        bool is_max = true;
+        const int reach = static_cast<int>(std::round(p.split_peak_distance / bin));
+        for (int d = -reach; d <= reach && is_max; ++d)
+        {
+          const int c = b + d;
+          if (d != 0 && c >= 0 && c < bins && top[static_cast<std::size_t>(c)] > t)
+            is_max = false;
+        }
+        if (!is_max)
+          continue;
+        if (!peaks.empty())
+        {
+          const int prev = peaks.back();
+          if ((b - prev) * bin < p.split_peak_distance)
+            continue;
+          float dip = 1e9f;
+          for (int c = prev; c <= b; ++c)
+            dip = std::min(dip, top[static_cast<std::size_t>(c)]);
+          const float lower_peak = std::min(t, top[static_cast<std::size_t>(prev)]);
+          if (lower_peak - dip < p.split_dip)
+            continue;
+        }
+        peaks.push_back(b);
+      }
+      if (peaks.size() < 2)
+      {
+        split.push_back(std::move(idx));
+        continue;
+      }
+      // each point goes to the nearest peak along the axis
+      std::vector<pcl::PointIndices> parts(peaks.size());
+      for (std::size_t k = 0; k < uv.size(); ++k)
+      {
+        const float s_axis = axis.dot(uv[k] - mean) - lo;
+        std::size_t best = 0;
+        float best_d = 1e9f;
+        for (std::size_t j = 0; j < peaks.size(); ++j)
+        {
+          const float d = std::fabs(s_axis - (peaks[j] + 0.5f) * bin);
+          if (d < best_d)
+          {
+            best_d = d;
+            best = j;
+          }
+        }
+        parts[best].indices.push_back(idx.indices[k]);
+      }
+      for (auto& part : parts)
+        if (static_cast<int>(part.indices.size()) >= p.min_cluster_points)
+          split.push_back(std::move(part));
+    }
+    clusters = std::move(split);
   }
 
   // 6. features and scores

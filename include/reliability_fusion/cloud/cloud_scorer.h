@@ -40,6 +40,12 @@ struct CloudScorerParameters
   std::string clustering = "grid";
   float cluster_tolerance = 0.2f;
   int min_cluster_points = 8;
+  /// A cluster wider than this is split at its head peaks (people walking shoulder to shoulder):
+  /// peaks of the cluster's height profile along its principal axis at least split_peak_distance
+  /// apart, with a dip of at least split_dip between them. 0: never split.
+  float split_extent = 0.8f;
+  float split_peak_distance = 0.35f;
+  float split_dip = 0.12f;
   int max_cluster_points = 30000;
   // person likeness (each feature gives 1 inside its person range, falling linearly to 0 over `soft`)
   float top_min = 1.0f, top_max = 2.1f;   ///< top of the cluster above the ground
