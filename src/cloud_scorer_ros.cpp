@@ -150,6 +150,29 @@ void CloudScorerRos::initialize()
   readFloat(pnh_, "gate", p.gate, "a number");
   read(pnh_, "lost_clouds", p.lost_clouds, "an integer");
   readFloat(pnh_, "density_reference", p.density_reference, "a number");
+  // person-likeness features and weights (see README: the point-cloud scorer)
+  readFloat(pnh_, "top_min", p.top_min, "a number");
+  readFloat(pnh_, "top_max", p.top_max, "a number");
+  readFloat(pnh_, "bottom_max", p.bottom_max, "a number");
+  readFloat(pnh_, "width_min", p.width_min, "a number");
+  readFloat(pnh_, "width_max", p.width_max, "a number");
+  readFloat(pnh_, "extent_max", p.extent_max, "a number");
+  readFloat(pnh_, "head_ratio_max", p.head_ratio_max, "a number");
+  readFloat(pnh_, "support_points", p.support_points, "a number");
+  readFloat(pnh_, "soft", p.soft, "a number");
+  readFloat(pnh_, "split_extent", p.split_extent, "a number");
+  readFloat(pnh_, "ground_tolerance", p.ground_tolerance, "a number");
+  readFloat(pnh_, "ground_max_tilt_deg", p.ground_max_tilt_deg, "a number");
+  read(pnh_, "ground_sample", p.ground_sample, "an integer");
+  readFloat(pnh_, "match_score", p.match_score, "a number");
+  readFloat(pnh_, "weight_top", p.weight_top, "a number");
+  readFloat(pnh_, "weight_bottom", p.weight_bottom, "a number");
+  readFloat(pnh_, "weight_width", p.weight_width, "a number");
+  readFloat(pnh_, "weight_extent", p.weight_extent, "a number");
+  readFloat(pnh_, "weight_density", p.weight_density, "a number");
+  readFloat(pnh_, "weight_coverage", p.weight_coverage, "a number");
+  readFloat(pnh_, "weight_head", p.weight_head, "a number");
+  readFloat(pnh_, "weight_support", p.weight_support, "a number");
   if (up_axis_ != "auto")
     p.up_axis = up_axis_;
   try
