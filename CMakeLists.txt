@@ -20,12 +20,15 @@ if(NOT CMAKE_BUILD_TYPE)
   add_rostest_gtest(test_zero_copy_manager test/zero_copy_manager.test test/test_zero_copy_manager.cpp)
   target_link_libraries(test_zero_copy_manager ${catkin_LIBRARIES})
   add_dependencies(test_zero_copy_manager reliability_fusion_test_nodelets reliability_fusion_nodelets)
+  add_rostest_gtest(test_markers test/markers.test test/test_markers.cpp)
+  target_link_libraries(test_markers ${catkin_LIBRARIES})
+  add_dependencies(test_markers ${PROJECT_NAME}_generate_messages_cpp reliability_fusion_nodelets)
   add_rostest_gtest(test_cloud_scorer_interfaces test/cloud_scorer.test test/test_cloud_scorer_interfaces.cpp)
   target_link_libraries(test_cloud_scorer_interfaces reliability_fusion_cloud ${catkin_LIBRARIES})
   add_dependencies(test_cloud_scorer_interfaces ${PROJECT_NAME}_generate_messages_cpp reliability_fusion_nodelets
                    cloud_scorer_node)
   foreach(t test_camera_scorer_interfaces test_camera_zero_copy test_cloud_scorer_interfaces test_zero_copy_manager
-            reliability_fusion_test_nodelets)
+            reliability_fusion_test_nodelets test_markers)
     target_compile_options(${t} PRIVATE ${RF_WARNINGS})
   endforeach()
 endif()
@@ -33,7 +36,7 @@ endif()
 set(RF_WARNINGS -Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib std_msgs geometry_msgs diagnostic_msgs diagnostic_updater
+  roscpp visualization_msgs nodelet pluginlib std_msgs geometry_msgs diagnostic_msgs diagnostic_updater
   dynamic_reconfigure tf2 tf2_ros tf2_geometry_msgs tf2_eigen message_generation sensor_msgs image_transport
   image_geometry cv_bridge rosbag)
 find_package(Eigen3 REQUIRED)
@@ -62,7 +65,8 @@ add_library(reliability_fusion_core
   src/core/fusion_core.cpp
   src/core/position_fusion.cpp
   src/core/replay.cpp
-  src/core/evaluation.cpp)
+  src/core/evaluation.cpp
+  src/core/reliability_colour.cpp)
 target_include_directories(reliability_fusion_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
 target_compile_options(reliability_fusion_core PRIVATE ${RF_WARNINGS})
 
@@ -122,7 +126,7 @@ target_link_libraries(reliability_fusion_cloud_ros reliability_fusion_cloud ${ca
 target_compile_options(reliability_fusion_cloud_ros PRIVATE ${RF_WARNINGS})
 
 add_library(reliability_fusion_nodelets src/nodelets/fusion_nodelet.cpp src/nodelets/camera_scorer_nodelet.cpp
-  src/nodelets/cloud_scorer_nodelet.cpp)
+  src/nodelets/cloud_scorer_nodelet.cpp src/markers_ros.cpp src/score_simulator_ros.cpp)
 target_link_libraries(reliability_fusion_nodelets reliability_fusion_ros reliability_fusion_camera_ros
   reliability_fusion_cloud_ros ${catkin_LIBRARIES})
 target_compile_options(reliability_fusion_nodelets PRIVATE ${RF_WARNINGS})
@@ -185,6 +189,9 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} reliability_fusion_camera)
   endforeach()
+  catkin_add_gtest(test_reliability_colour test/test_reliability_colour.cpp)
+  target_link_libraries(test_reliability_colour reliability_fusion_core gtest_main)
+  target_compile_options(test_reliability_colour PRIVATE ${RF_WARNINGS})
   foreach(t test_cloud_scorer test_synthetic_scene)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} reliability_fusion_cloud)
@@ -216,12 +223,15 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_zero_copy_manager test/zero_copy_manager.test test/test_zero_copy_manager.cpp)
   target_link_libraries(test_zero_copy_manager ${catkin_LIBRARIES})
   add_dependencies(test_zero_copy_manager reliability_fusion_test_nodelets reliability_fusion_nodelets)
+  add_rostest_gtest(test_markers test/markers.test test/test_markers.cpp)
+  target_link_libraries(test_markers ${catkin_LIBRARIES})
+  add_dependencies(test_markers ${PROJECT_NAME}_generate_messages_cpp reliability_fusion_nodelets)
   add_rostest_gtest(test_cloud_scorer_interfaces test/cloud_scorer.test test/test_cloud_scorer_interfaces.cpp)
   target_link_libraries(test_cloud_scorer_interfaces reliability_fusion_cloud ${catkin_LIBRARIES})
   add_dependencies(test_cloud_scorer_interfaces ${PROJECT_NAME}_generate_messages_cpp reliability_fusion_nodelets
                    cloud_scorer_node)
   foreach(t test_camera_scorer_interfaces test_camera_zero_copy test_cloud_scorer_interfaces test_zero_copy_manager
-            reliability_fusion_test_nodelets)
+            reliability_fusion_test_nodelets test_markers)
     target_compile_options(${t} PRIVATE ${RF_WARNINGS})
   endforeach()
 endif()

@@ -11,4 +11,12 @@
          base_class_type="nodelet::Nodelet">
     <description>Scores the tracked person in LiDAR or depth clouds: PointCloud2 in, ModalityScore and target out.</description>
   </class>
+  <class name="reliability_fusion/ReliabilityMarkersNodelet" type="reliability_fusion::ReliabilityMarkersNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>FusedScore to rviz markers: the person coloured by reliability, a label, one marker per modality.</description>
+  </class>
+  <class name="reliability_fusion/ScoreSimulatorNodelet" type="reliability_fusion::ScoreSimulatorNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>The thesis' simulated modality as a ModalityScore stream (pattern, mean/std letters, phase length, seed, rate).</description>
+  </class>
 </library>

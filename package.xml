@@ -30,6 +30,7 @@
   <depend>image_geometry</depend>
   <depend>cv_bridge</depend>
   <depend>rosbag</depend>
+  <depend>visualization_msgs</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
 

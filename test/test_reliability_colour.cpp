@@ -1,0 +1,40 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "reliability_fusion/reliability_colour.h"
+
+using namespace reliability_fusion;
+
+TEST(ReliabilityColour, TheFusedPersonsThreeCases)
+{
+  const ColourMap map;  // reliable_std 0.05
+  EXPECT_EQ(fusedReliability(0.9, 0.0004, 0.75, 2, map), Reliability::Reliable);     // std 0.02
+  EXPECT_EQ(fusedReliability(0.9, 0.01, 0.75, 2, map), Reliability::Uncertain);      // std 0.1
+  EXPECT_EQ(fusedReliability(0.5, 0.0004, 0.75, 2, map), Reliability::Uncertain);    // below theta
+  EXPECT_EQ(fusedReliability(0.9, 0.0004, 0.75, 0, map), Reliability::Unreliable);   // prior only
+  EXPECT_EQ(fusedReliability(std::nan(""), 0.0004, 0.75, 1, map), Reliability::Unreliable);
+  EXPECT_EQ(fusedReliability(0.75, 0.0025, 0.75, 1, map), Reliability::Reliable);    // both bounds inclusive
+}
+
+TEST(ReliabilityColour, Modalities)
+{
+  const ColourMap map;
+  EXPECT_EQ(modalityReliability(true, 1e-4, map), Reliability::Reliable);
+  EXPECT_EQ(modalityReliability(true, 0.04, map), Reliability::Uncertain);
+  EXPECT_EQ(modalityReliability(false, 1e-4, map), Reliability::Unreliable);
+  EXPECT_EQ(modalityReliability(true, std::nan(""), map), Reliability::Unreliable);
+}
+
+TEST(ReliabilityColour, ColoursAndFading)
+{
+  const ColourMap map;
+  auto g = colourOf(Reliability::Reliable, -1.0, 0.5, map);
+  EXPECT_FLOAT_EQ(g[0], map.green[0]);
+  EXPECT_FLOAT_EQ(g[1], map.green[1]);
+  EXPECT_FLOAT_EQ(g[3], 1.0f);
+  EXPECT_FLOAT_EQ(colourOf(Reliability::Uncertain, 0.0, 0.5, map)[0], map.amber[0]);
+  EXPECT_FLOAT_EQ(colourOf(Reliability::Unreliable, 0.0, 0.5, map)[0], map.red[0]);
+  EXPECT_FLOAT_EQ(colourOf(Reliability::Reliable, 0.25, 0.5, map)[3], 1.0f - 0.5f * (1.0f - map.min_alpha));
+  EXPECT_FLOAT_EQ(colourOf(Reliability::Reliable, 5.0, 0.5, map)[3], map.min_alpha);
+}
