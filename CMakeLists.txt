@@ -38,7 +38,7 @@ set(RF_WARNINGS -Wall -Wextra -Wpedantic)
 find_package(catkin REQUIRED COMPONENTS
   roscpp visualization_msgs nodelet pluginlib std_msgs geometry_msgs diagnostic_msgs diagnostic_updater
   dynamic_reconfigure tf2 tf2_ros tf2_geometry_msgs tf2_eigen message_generation sensor_msgs image_transport
-  image_geometry cv_bridge rosbag)
+  image_geometry cv_bridge rosbag tf2_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc objdetect dnn imgcodecs videoio)
 find_package(PCL REQUIRED COMPONENTS common filters segmentation search kdtree sample_consensus io)
@@ -98,6 +98,10 @@ target_link_libraries(score_clouds reliability_fusion_cloud reliability_fusion_c
   ${catkin_LIBRARIES})
 add_dependencies(score_clouds ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_options(score_clouds PRIVATE ${RF_WARNINGS})
+
+add_executable(make_demo_bag src/tools/make_demo_bag_main.cpp)
+target_link_libraries(make_demo_bag reliability_fusion_cloud ${catkin_LIBRARIES} ${OpenCV_LIBS})
+target_compile_options(make_demo_bag PRIVATE ${RF_WARNINGS})
 
 add_executable(score_video src/tools/score_video_main.cpp)
 target_link_libraries(score_video reliability_fusion_camera)
@@ -162,7 +166,8 @@ install(TARGETS reliability_fusion_core reliability_fusion_camera reliability_fu
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS replay score_video score_clouds evaluate fusion_node camera_scorer_node cloud_scorer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS replay score_video score_clouds make_demo_bag evaluate fusion_node camera_scorer_node cloud_scorer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/record_fused.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

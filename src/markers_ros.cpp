@@ -84,6 +84,10 @@ private:
     const auto colour = colourOf(r, age, timeout_, map_);
     static const char* levels[] = { "CLEAR", "SLOW", "BRAKE" };
     if (f.has_position)
+      last_position_stamp_ = f.header.stamp;
+    const bool gone = !f.has_position && (last_position_stamp_.isZero() ||
+                                           f.header.stamp.toSec() - last_position_stamp_.toSec() > timeout_);
+    if (f.has_position)
     {
       auto body = base(f, "person", 0);
       body.type = visualization_msgs::Marker::CYLINDER;
@@ -120,8 +124,10 @@ private:
       text.text = label + buf;
       out->markers.push_back(text);
     }
-    else
+    else if (gone)
     {
+      // no position for longer than ~timeout: the person is gone (a step without a new score in
+      // between two sensor frames keeps the markers, which fade and expire by their lifetime)
       for (int id = 0; id < 3; ++id)
       {
         auto del = base(f, "person", id);
@@ -141,9 +147,13 @@ private:
         m.scale.x = m.scale.y = m.scale.z = 2 * modality_radius_;
         setColour(m, colourOf(modalityReliability(s.present, s.variance, map_), s.age, timeout_, map_));
       }
-      else
+      else if (gone)
       {
         m.action = visualization_msgs::Marker::DELETE;
+      }
+      else
+      {
+        continue;
       }
       out->markers.push_back(m);
     }
@@ -155,6 +165,7 @@ private:
   ros::Publisher pub_;
   ros::Subscriber sub_;
   ColourMap map_;
+  ros::Time last_position_stamp_;
   double timeout_ = 0.5, lifetime_ = 0.5, body_height_ = 1.75, body_radius_ = 0.25, head_radius_ = 0.12,
          modality_radius_ = 0.15;
 };

@@ -123,8 +123,16 @@ TEST(Markers, TheColourMapForReliableUncertainAndStale)
   // stale data fades
   const auto* faded = find(*sink.last, "person", 0);
   EXPECT_LT(faded->color.a, 0.5f);
-  // the person is gone: DELETE
-  pub.publish(fused(0.2, 0.0004, 1, false, 0.0));
+  // no position for one step: the markers stay (they expire by their lifetime)
+  auto brief = fused(0.2, 0.0004, 1, false, 0.0);
+  pub.publish(brief);
+  const auto kept = sink.waitNext();
+  ASSERT_TRUE(kept);
+  EXPECT_FALSE(find(*kept, "person", 0)) << "no DELETE for a single step without position";
+  // no position for longer than the timeout: the person is gone, DELETE
+  auto later = fused(0.2, 0.0004, 1, false, 0.0);
+  later->header.stamp = brief->header.stamp + ros::Duration(1.0);
+  pub.publish(later);
   const auto gone = sink.waitNext();
   ASSERT_TRUE(gone);
   ASSERT_TRUE(find(*gone, "person", 0));

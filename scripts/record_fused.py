@@ -1,0 +1,35 @@
+#!/usr/bin/python3
+"""Writes every reliability_fusion/FusedScore on /fused to a CSV (one row per fusion step)."""
+import csv
+import sys
+
+import rospy
+from reliability_fusion.msg import FusedScore
+
+out = open(sys.argv[1] if len(sys.argv) > 1 and not sys.argv[1].startswith("__") else "fused.csv", "w", newline="")
+writer = csv.writer(out)
+names = None
+
+
+def callback(msg):
+    global names
+    if names is None:
+        names = [m.modality for m in msg.modalities]
+        header = ["stamp", "score", "variance", "detected", "level", "threshold", "average", "maximum", "num_present"]
+        for n in names:
+            header += ["present_" + n, "latest_" + n, "mean_" + n, "variance_" + n, "weight_" + n, "age_" + n]
+        header += ["prior_weight", "has_position", "x", "y", "z"]
+        writer.writerow(header)
+    row = ["%.6f" % msg.header.stamp.to_sec(), msg.score, msg.variance, int(msg.detected), msg.level, msg.threshold,
+           msg.average, msg.maximum, msg.num_present]
+    for m in msg.modalities:
+        row += [int(m.present), m.latest_score, m.mean, m.variance, m.weight, m.age]
+    row += [msg.prior_weight, int(msg.has_position), msg.position.x, msg.position.y, msg.position.z]
+    writer.writerow(row)
+    out.flush()
+
+
+rospy.init_node("record_fused")
+rospy.Subscriber("/fused", FusedScore, callback, queue_size=100)
+rospy.spin()
+out.close()
