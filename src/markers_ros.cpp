@@ -1,6 +1,7 @@
 // ReliabilityMarkers: FusedScore in, visualization_msgs/MarkerArray out (the person coloured by
 // reliability, a label, one marker per modality). A separate nodelet, so that rviz tooling can be
 // added to, or left out of, a robot's manager without touching the fusion.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -80,7 +81,11 @@ private:
     for (const auto& s : f.modalities)
       if (s.age >= 0.0 && (age < 0.0 || s.age < age))
         age = s.age;
-    const Reliability r = fusedReliability(f.score, f.variance, f.threshold, f.num_present, map_);
+    // A step that falls between two sensor frames has no modality present, but its data is fresh:
+    // only data older than ~timeout (or none) makes the person red.
+    const bool fresh = age >= 0.0 && age <= timeout_;
+    const unsigned present = fresh ? std::max(1u, f.num_present) : 0u;
+    const Reliability r = fusedReliability(f.score, f.variance, f.threshold, present, map_);
     const auto colour = colourOf(r, age, timeout_, map_);
     static const char* levels[] = { "CLEAR", "SLOW", "BRAKE" };
     if (f.has_position)
