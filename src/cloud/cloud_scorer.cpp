@@ -290,6 +290,31 @@ CloudScore CloudScorer::process(const std::vector<Eigen::Vector3f>& input,
       }
     }
   }
+  if (!ground && !sensor_to_base && p.ground_fallback_percentile > 0.0f)
+  {
+    // No plane found (the floor is a sliver of the view: a person right in front of the camera):
+    // take the lowest points along the assumed up axis as the floor, if the sensor then sits at a
+    // plausible height above it.
+    const Eigen::Vector3f axis = p.up_axis == "z" ? Eigen::Vector3f(Eigen::Vector3f::UnitZ()) : Eigen::Vector3f(-Eigen::Vector3f::UnitY());
+    std::vector<float> h;
+    h.reserve(cloud->size());
+    for (const auto& q : *cloud)
+      h.push_back(axis.dot(q.getVector3fMap()));
+    if (h.size() >= 100)
+    {
+      const std::size_t k = static_cast<std::size_t>(p.ground_fallback_percentile / 100.0f * h.size());
+      std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(k), h.end());
+      const float floor_level = h[k];
+      const float sensor_height = axis.dot(origin) - floor_level;
+      if (sensor_height >= 0.3f && sensor_height <= 3.0f)
+      {
+        up = axis;
+        offset = -floor_level;
+        ground = true;
+        result.ground_fallback = true;
+      }
+    }
+  }
   result.ground_found = ground;
   if (!ground)
     return result;

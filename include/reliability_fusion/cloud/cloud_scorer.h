@@ -33,6 +33,9 @@ struct CloudScorerParameters
   /// frames, "-y" for optical frames (z forward, y down). The ground plane found near it then
   /// defines up exactly (a tilted mounting is fine) and the heights.
   std::string up_axis = "z";
+  /// Without a transform and without a plane: the floor is taken at this percentile of the heights
+  /// along up_axis (when the sensor is then 0.3-3 m above it). 0: off.
+  float ground_fallback_percentile = 1.0f;
   // clustering
   /// "grid": connected components of the off-ground points projected on a ground-plane grid of
   /// cluster_tolerance cells (8-neighbourhood; O(points), people are vertical); "euclidean": PCL's
@@ -100,6 +103,7 @@ struct CloudScore
   int points = 0;                                      ///< points of the tracked cluster
   int tracked = -1;                                    ///< index into clusters
   bool ground_found = false;
+  bool ground_fallback = false;                        ///< the floor came from the lowest points
   Eigen::Vector4f ground = Eigen::Vector4f::Zero();    ///< n.x + d = height (n unit, up), input frame
   std::vector<ClusterScore> clusters;
   int valid_points = 0;                                ///< finite input points
