@@ -163,6 +163,7 @@ void CloudScorerRos::initialize()
   readFloat(pnh_, "split_extent", p.split_extent, "a number");
   readFloat(pnh_, "ground_tolerance", p.ground_tolerance, "a number");
   readFloat(pnh_, "ground_max_tilt_deg", p.ground_max_tilt_deg, "a number");
+  readFloat(pnh_, "ground_fallback_percentile", p.ground_fallback_percentile, "a number");
   read(pnh_, "ground_sample", p.ground_sample, "an integer");
   readFloat(pnh_, "match_score", p.match_score, "a number");
   readFloat(pnh_, "weight_top", p.weight_top, "a number");

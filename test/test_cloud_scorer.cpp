@@ -260,6 +260,7 @@ TEST(CloudScorer, ParametersAreValidated)
   expectError([](CloudScorerParameters& p) { p.fov_min_deg = 100; p.fov_max_deg = 50; }, "fov_min_deg");
   expectError([](CloudScorerParameters& p) { p.lost_clouds = -1; }, "lost_clouds");
   expectError([](CloudScorerParameters& p) { p.ground_sample = 5; }, "ground_sample");
+  expectError([](CloudScorerParameters& p) { p.ground_fallback_percentile = 80; }, "ground_fallback_percentile");
   EXPECT_NO_THROW(CloudScorer ok{ CloudScorerParameters() });
 }
 

@@ -39,6 +39,8 @@ void CloudScorerParameters::validate() const
   if (ground_method != "ransac" && ground_method != "height_band")
     throw std::invalid_argument(parameterError("ground_method", "'" + ground_method + "'", "'ransac' or 'height_band'"));
   positive("ground_band", ground_band);
+  if (!(ground_fallback_percentile >= 0.0f && ground_fallback_percentile <= 50.0f))
+    throw std::invalid_argument(parameterError("ground_fallback_percentile", ground_fallback_percentile, "in [0, 50] (0: off)"));
   positive("ground_tolerance", ground_tolerance);
   if (ground_sample < 100)
     throw std::invalid_argument(parameterError("ground_sample", std::to_string(ground_sample), "an integer >= 100"));
