@@ -64,6 +64,7 @@ add_library(reliability_fusion_core
   src/core/fusion_parameters.cpp
   src/core/fusion_core.cpp
   src/core/position_fusion.cpp
+  src/core/csv.cpp
   src/core/replay.cpp
   src/core/evaluation.cpp
   src/core/reliability_colour.cpp)
@@ -100,7 +101,8 @@ add_dependencies(score_clouds ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_options(score_clouds PRIVATE ${RF_WARNINGS})
 
 add_executable(make_demo_bag src/tools/make_demo_bag_main.cpp)
-target_link_libraries(make_demo_bag reliability_fusion_cloud ${catkin_LIBRARIES} ${OpenCV_LIBS})
+target_link_libraries(make_demo_bag reliability_fusion_cloud_ros ${catkin_LIBRARIES} ${OpenCV_LIBS})
+add_dependencies(make_demo_bag ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_options(make_demo_bag PRIVATE ${RF_WARNINGS})
 
 add_executable(score_video src/tools/score_video_main.cpp)
@@ -114,23 +116,23 @@ target_link_libraries(replay reliability_fusion_core)
 target_compile_options(replay PRIVATE ${RF_WARNINGS})
 
 # ---- ROS wrapper, nodelets and nodes ------------------------------------------------------
-add_library(reliability_fusion_ros src/fusion_ros.cpp)
+add_library(reliability_fusion_ros src/ros/fusion_ros.cpp src/ros/markers.cpp)
 add_dependencies(reliability_fusion_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 target_link_libraries(reliability_fusion_ros reliability_fusion_core ${catkin_LIBRARIES})
 target_compile_options(reliability_fusion_ros PRIVATE ${RF_WARNINGS})
 
-add_library(reliability_fusion_camera_ros src/camera_scorer_ros.cpp)
+add_library(reliability_fusion_camera_ros src/ros/camera_scorer_ros.cpp)
 add_dependencies(reliability_fusion_camera_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(reliability_fusion_camera_ros reliability_fusion_camera ${catkin_LIBRARIES})
 target_compile_options(reliability_fusion_camera_ros PRIVATE ${RF_WARNINGS})
 
-add_library(reliability_fusion_cloud_ros src/cloud_scorer_ros.cpp)
+add_library(reliability_fusion_cloud_ros src/ros/cloud_scorer_ros.cpp src/ros/conversions.cpp)
 add_dependencies(reliability_fusion_cloud_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(reliability_fusion_cloud_ros reliability_fusion_cloud ${catkin_LIBRARIES})
 target_compile_options(reliability_fusion_cloud_ros PRIVATE ${RF_WARNINGS})
 
 add_library(reliability_fusion_nodelets src/nodelets/fusion_nodelet.cpp src/nodelets/camera_scorer_nodelet.cpp
-  src/nodelets/cloud_scorer_nodelet.cpp src/markers_ros.cpp src/score_simulator_ros.cpp)
+  src/nodelets/cloud_scorer_nodelet.cpp src/nodelets/reliability_markers_nodelet.cpp src/nodelets/score_simulator_nodelet.cpp)
 target_link_libraries(reliability_fusion_nodelets reliability_fusion_ros reliability_fusion_camera_ros
   reliability_fusion_cloud_ros ${catkin_LIBRARIES})
 target_compile_options(reliability_fusion_nodelets PRIVATE ${RF_WARNINGS})

@@ -9,8 +9,8 @@
 #include <sensor_msgs/Image.h>
 
 #include "reliability_fusion/ModalityScore.h"
-#include "reliability_fusion/camera_scorer_ros.h"
-#include "reliability_fusion/cloud_scorer_ros.h"
+#include "reliability_fusion/ros/camera_scorer_ros.h"
+#include "reliability_fusion/ros/cloud_scorer_ros.h"
 
 #include <sensor_msgs/point_cloud2_iterator.h>
 

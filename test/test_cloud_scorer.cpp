@@ -22,7 +22,7 @@ std::vector<Eigen::Vector3f> scan(const SyntheticScene& s, const LidarModel& l =
   return scanScene(s, l, sensor, rng);
 }
 
-const ClusterScore* clusterNear(const CloudScore& r, float x, float y, float z_sensor = -0.8f)
+const ClusterScore* clusterNear(const CloudScore& r, float x, float y)
 {
   const ClusterScore* best = nullptr;
   float d = 0.6f;
@@ -35,7 +35,6 @@ const ClusterScore* clusterNear(const CloudScore& r, float x, float y, float z_s
       best = &c;
     }
   }
-  (void)z_sensor;
   return best;
 }
 }  // namespace

@@ -156,7 +156,9 @@ TEST(Markers, TheSimulatedPipelinePublishesAGreenPerson)
     if (!a)
       continue;
     body = find(*a, "person", 0);
-    if (body && body->action == visualization_msgs::Marker::ADD && body->color.g > 0.7f)
+    // a step where both modalities are present (the fusion runs at 15 Hz, the simulators at 15 and 10)
+    if (body && body->action == visualization_msgs::Marker::ADD && body->color.g > 0.7f && find(*a, "modalities", 0) &&
+        find(*a, "modalities", 1))
       break;
   }
   ASSERT_TRUE(a) << "no MarkerArray from the pipeline";

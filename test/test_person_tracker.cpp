@@ -53,7 +53,7 @@ TEST(PersonTracker, KeepsItsIdWhileThePersonWalks)
     if (k == 0)
       id = u.track_id;
     EXPECT_EQ(u.track_id, id) << "frame " << k;
-    EXPECT_EQ(u.index, k == 0 ? 1 : 1);
+    EXPECT_EQ(u.index, 1);  // never the distractor
   }
   // the prediction follows the walk at constant velocity
   const auto p = t.predicted();

@@ -45,9 +45,8 @@ private:
     worker_ = std::thread([this] { run(); });
   }
 
-  boost::shared_ptr<const void> make(const ros::Time& stamp, long& count_holder_dummy)
+  boost::shared_ptr<const void> make(const ros::Time& stamp)
   {
-    (void)count_holder_dummy;
     if (type_ == "image")
     {
       sensor_msgs::ImagePtr img(new sensor_msgs::Image);
@@ -95,8 +94,7 @@ private:
     for (int i = 1; i <= 3 && ros::ok(); ++i)
     {
       const ros::Time stamp(1000 + i, 0);
-      long dummy = 0;
-      boost::shared_ptr<const void> msg = make(stamp, dummy);
+      boost::shared_ptr<const void> msg = make(stamp);
       if (type_ == "image")
         pub_.publish(boost::static_pointer_cast<const sensor_msgs::Image>(msg));
       else

@@ -115,10 +115,6 @@ void CameraScorerParameters::validate() const
   if (dnn.input_width < 1 || dnn.input_height < 1)
     throw std::invalid_argument(parameterError("dnn_width", std::to_string(dnn.input_width) + "x" +
                                                std::to_string(dnn.input_height), "integers >= 1 (dnn_width, dnn_height)"));
-  if (!(upperbody.gain > 0.0))
-    throw std::invalid_argument(parameterError("cascade_gain", upperbody.gain, "> 0"));
-  if (!(upperbody.scale > 1.0 && upperbody.scale <= 2.0))
-    throw std::invalid_argument(parameterError("cascade_scale", upperbody.scale, "in (1, 2]"));
   if (!(dnn.confidence_floor >= 0.0 && dnn.confidence_floor <= 1.0))
     throw std::invalid_argument(parameterError("dnn_confidence_floor", dnn.confidence_floor, "in [0, 1]"));
 }

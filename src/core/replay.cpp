@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "reliability_fusion/csv.h"
 #include "reliability_fusion/fusion_core.h"
 
 namespace reliability_fusion
@@ -17,50 +18,6 @@ namespace reliability_fusion
 
 namespace
 {
-
-std::string trim(const std::string& s)
-{
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos)
-  {
-    return "";
-  }
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> splitCsv(const std::string& line)
-{
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream ss(line);
-  while (std::getline(ss, cell, ','))
-  {
-    cells.push_back(trim(cell));
-  }
-  if (!line.empty() && line.back() == ',')
-  {
-    cells.emplace_back();  // getline drops a trailing empty cell
-  }
-  if (line.empty())
-  {
-    cells.emplace_back();
-  }
-  return cells;
-}
-
-/// Parses a whole cell as a double; false when anything is left over.
-bool parseDouble(const std::string& text, double& value)
-{
-  if (text.empty())
-  {
-    return false;
-  }
-  errno = 0;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size();
-}
 
 double optionDouble(const std::string& option, const std::string& text)
 {

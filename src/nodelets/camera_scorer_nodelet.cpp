@@ -1,35 +1,14 @@
-// reliability_fusion/CameraScorerNodelet: the camera scorer in a nodelet manager (zero-copy images).
-#include <memory>
-
-#include <nodelet/nodelet.h>
+// reliability_fusion/CameraScorerNodelet: The camera scorer in a nodelet manager (zero-copy inputs).
 #include <pluginlib/class_list_macros.hpp>
 
-#include "reliability_fusion/camera_scorer_ros.h"
+#include "reliability_fusion/ros/camera_scorer_ros.h"
+#include "reliability_fusion/ros/wrapper_nodelet.h"
 
 namespace reliability_fusion
 {
-
-class CameraScorerNodelet : public nodelet::Nodelet
+class CameraScorerNodelet : public WrapperNodelet<CameraScorerRos>
 {
-private:
-  void onInit() override
-  {
-    scorer_.reset(new CameraScorerRos(getNodeHandle(), getPrivateNodeHandle(), getName()));
-    try
-    {
-      scorer_->initialize();
-    }
-    catch (const std::exception& e)
-    {
-      NODELET_FATAL("%s: refusing to start: %s", getName().c_str(), e.what());
-      scorer_.reset();
-      throw;
-    }
-  }
-
-  std::unique_ptr<CameraScorerRos> scorer_;
 };
-
 }  // namespace reliability_fusion
 
 PLUGINLIB_EXPORT_CLASS(reliability_fusion::CameraScorerNodelet, nodelet::Nodelet)

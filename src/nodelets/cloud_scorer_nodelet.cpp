@@ -1,35 +1,14 @@
-// reliability_fusion/CloudScorerNodelet: the point-cloud scorer in a nodelet manager (zero-copy clouds).
-#include <memory>
-
-#include <nodelet/nodelet.h>
+// reliability_fusion/CloudScorerNodelet: The point-cloud scorer in a nodelet manager (zero-copy inputs).
 #include <pluginlib/class_list_macros.hpp>
 
-#include "reliability_fusion/cloud_scorer_ros.h"
+#include "reliability_fusion/ros/cloud_scorer_ros.h"
+#include "reliability_fusion/ros/wrapper_nodelet.h"
 
 namespace reliability_fusion
 {
-
-class CloudScorerNodelet : public nodelet::Nodelet
+class CloudScorerNodelet : public WrapperNodelet<CloudScorerRos>
 {
-private:
-  void onInit() override
-  {
-    scorer_.reset(new CloudScorerRos(getNodeHandle(), getPrivateNodeHandle(), getName()));
-    try
-    {
-      scorer_->initialize();
-    }
-    catch (const std::exception& e)
-    {
-      NODELET_FATAL("%s: refusing to start: %s", getName().c_str(), e.what());
-      scorer_.reset();
-      throw;
-    }
-  }
-
-  std::unique_ptr<CloudScorerRos> scorer_;
 };
-
 }  // namespace reliability_fusion
 
 PLUGINLIB_EXPORT_CLASS(reliability_fusion::CloudScorerNodelet, nodelet::Nodelet)

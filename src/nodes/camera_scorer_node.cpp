@@ -1,23 +1,8 @@
 // camera_scorer_node: the same CameraScorerRos class as CameraScorerNodelet, as a plain node.
-#include <ros/ros.h>
-
-#include "reliability_fusion/camera_scorer_ros.h"
+#include "reliability_fusion/ros/camera_scorer_ros.h"
+#include "reliability_fusion/ros/wrapper_nodelet.h"
 
 int main(int argc, char** argv)
 {
-  ros::init(argc, argv, "camera_scorer");
-  ros::NodeHandle nh;
-  ros::NodeHandle pnh("~");
-  reliability_fusion::CameraScorerRos scorer(nh, pnh, ros::this_node::getName());
-  try
-  {
-    scorer.initialize();
-  }
-  catch (const std::exception& e)
-  {
-    ROS_FATAL("%s: refusing to start: %s", ros::this_node::getName().c_str(), e.what());
-    return 1;
-  }
-  ros::spin();
-  return 0;
+  return reliability_fusion::runNode<reliability_fusion::CameraScorerRos>(argc, argv, "camera_scorer");
 }

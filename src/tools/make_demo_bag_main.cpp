@@ -20,10 +20,10 @@
 #include <rosbag/bag.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/PointCloud2.h>
-#include <sensor_msgs/point_cloud2_iterator.h>
 #include <tf2_msgs/TFMessage.h>
 
 #include "reliability_fusion/cloud/synthetic_scene.h"
+#include "reliability_fusion/ros/conversions.h"
 
 using namespace reliability_fusion;
 
@@ -138,20 +138,10 @@ int main(int argc, char** argv)
     model.dropout = degraded ? 0.7f : 0.0f;
     model.range_noise = degraded ? 0.05f : 0.01f;
     const auto pts = scanScene(scene, model, Eigen::Vector3f(0, 0, 1.0f), rng);
-    sensor_msgs::PointCloud2 cloud;
-    cloud.header.stamp = t;
-    cloud.header.frame_id = "lidar";
-    sensor_msgs::PointCloud2Modifier m(cloud);
-    m.setPointCloud2FieldsByString(1, "xyz");
-    m.resize(pts.size());
-    sensor_msgs::PointCloud2Iterator<float> x(cloud, "x"), y(cloud, "y"), z(cloud, "z");
-    for (const auto& p : pts)
-    {
-      *x = p.x();
-      *y = p.y();
-      *z = p.z();
-      ++x, ++y, ++z;
-    }
+    std_msgs::Header header;
+    header.stamp = t;
+    header.frame_id = "lidar";
+    const sensor_msgs::PointCloud2 cloud = pointsToCloud(header, pts);
     bag.write("/lidar/points", t, cloud);
   }
   bag.close();

@@ -14,7 +14,7 @@
 #include <rosbag/view.h>
 
 #include "reliability_fusion/cloud/cloud_scorer.h"
-#include "reliability_fusion/cloud_scorer_ros.h"
+#include "reliability_fusion/ros/cloud_scorer_ros.h"
 
 using namespace reliability_fusion;
 

@@ -16,14 +16,10 @@
 
 #include "reliability_fusion/ModalityScore.h"
 #include "reliability_fusion/cloud/cloud_scorer.h"
+#include "reliability_fusion/ros/conversions.h"
 
 namespace reliability_fusion
 {
-
-/// The x, y, z of a PointCloud2 (FLOAT32 or FLOAT64 fields, any point layout, organized or not,
-/// NaN points kept). Throws std::invalid_argument with a clear message when the cloud is empty,
-/// has no x/y/z fields, or its data size does not match width, height, point_step and row_step.
-std::vector<Eigen::Vector3f> cloudToPoints(const sensor_msgs::PointCloud2& cloud);
 
 class CloudScorerRos
 {

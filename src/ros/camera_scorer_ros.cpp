@@ -1,4 +1,4 @@
-#include "reliability_fusion/camera_scorer_ros.h"
+#include "reliability_fusion/ros/camera_scorer_ros.h"
 
 #include <chrono>
 #include <stdexcept>
@@ -8,26 +8,11 @@
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include "reliability_fusion/fusion_parameters.h"
+#include "reliability_fusion/ros/parameters.h"
 
 namespace reliability_fusion
 {
 
-namespace
-{
-template <typename T>
-void read(const ros::NodeHandle& pnh, const std::string& name, T& value, const std::string& range)
-{
-  if (!pnh.hasParam(name))
-    return;
-  if (!pnh.getParam(name, value))
-  {
-    std::string raw;
-    XmlRpc::XmlRpcValue v;
-    pnh.getParam(name, v);
-    throw std::invalid_argument(parameterError("~" + name, v.toXml(), range));
-  }
-}
-}  // namespace
 
 CameraScorerRos::CameraScorerRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, const std::string& name)
   : nh_(nh), pnh_(pnh), name_(name)
@@ -48,37 +33,37 @@ CameraScorerRos::~CameraScorerRos()
 void CameraScorerRos::initialize()
 {
   CameraScorerParameters& p = parameters_;
-  read(pnh_, "modality", modality_, "a non-empty string");
+  readParameter(pnh_, "modality", modality_, "a non-empty string");
   if (modality_.empty())
     throw std::invalid_argument(parameterError("~modality", "''", "a non-empty string"));
-  read(pnh_, "detectors", p.detectors, "a comma-separated list of hog, hog_daimler, upperbody, face, dnn");
-  read(pnh_, "max_width", p.max_width, "an integer: 0 or >= 64");
-  read(pnh_, "full_scan_every", p.full_scan_every, "an integer >= 1");
-  read(pnh_, "roi_margin", p.roi_margin, "a number in [0, 5]");
-  read(pnh_, "close_height", p.close_height, "a number in [0, 1]");
-  read(pnh_, "nms_iou", p.nms_iou, "a number in (0, 1]");
-  read(pnh_, "lost_frames", p.tracker.lost_frames, "an integer >= 0");
-  read(pnh_, "iou_gate", p.tracker.iou_gate, "a number in (0, 1]");
-  read(pnh_, "start_score", p.tracker.start_score, "a number in [0, 1]");
-  read(pnh_, "hog_gain", p.hog.gain, "a number > 0");
-  read(pnh_, "hog_offset", p.hog.offset, "a number");
-  read(pnh_, "upperbody_gain", p.upperbody.gain, "a number > 0");
-  read(pnh_, "upperbody_offset", p.upperbody.offset, "a number");
-  read(pnh_, "face_gain", p.face.gain, "a number > 0");
-  read(pnh_, "face_offset", p.face.offset, "a number");
-  read(pnh_, "upperbody_file", p.upperbody.file, "a path");
-  read(pnh_, "face_file", p.face.file, "a path");
-  read(pnh_, "dnn_model", p.dnn.model, "a path");
-  read(pnh_, "dnn_config", p.dnn.config, "a path");
-  read(pnh_, "dnn_width", p.dnn.input_width, "an integer >= 1");
-  read(pnh_, "dnn_height", p.dnn.input_height, "an integer >= 1");
-  read(pnh_, "dnn_class", p.dnn.person_class, "an integer >= 0");
-  read(pnh_, "dnn_scale", p.dnn.scale, "a number");
-  read(pnh_, "dnn_floor", p.dnn.confidence_floor, "a number in [0, 1]");
-  read(pnh_, "dnn_swap_rb", p.dnn.swap_rb, "true or false");
-  read(pnh_, "dnn_multiply_objectness", p.dnn.multiply_objectness, "true or false");
-  read(pnh_, "target_timeout", target_timeout_, "a number > 0");
-  read(pnh_, "queue_size", queue_size_, "an integer in [1, 1000]");
+  readParameter(pnh_, "detectors", p.detectors, "a comma-separated list of hog, hog_daimler, upperbody, face, dnn");
+  readParameter(pnh_, "max_width", p.max_width, "an integer: 0 or >= 64");
+  readParameter(pnh_, "full_scan_every", p.full_scan_every, "an integer >= 1");
+  readParameter(pnh_, "roi_margin", p.roi_margin, "a number in [0, 5]");
+  readParameter(pnh_, "close_height", p.close_height, "a number in [0, 1]");
+  readParameter(pnh_, "nms_iou", p.nms_iou, "a number in (0, 1]");
+  readParameter(pnh_, "lost_frames", p.tracker.lost_frames, "an integer >= 0");
+  readParameter(pnh_, "iou_gate", p.tracker.iou_gate, "a number in (0, 1]");
+  readParameter(pnh_, "start_score", p.tracker.start_score, "a number in [0, 1]");
+  readParameter(pnh_, "hog_gain", p.hog.gain, "a number > 0");
+  readParameter(pnh_, "hog_offset", p.hog.offset, "a number");
+  readParameter(pnh_, "upperbody_gain", p.upperbody.gain, "a number > 0");
+  readParameter(pnh_, "upperbody_offset", p.upperbody.offset, "a number");
+  readParameter(pnh_, "face_gain", p.face.gain, "a number > 0");
+  readParameter(pnh_, "face_offset", p.face.offset, "a number");
+  readParameter(pnh_, "upperbody_file", p.upperbody.file, "a path");
+  readParameter(pnh_, "face_file", p.face.file, "a path");
+  readParameter(pnh_, "dnn_model", p.dnn.model, "a path");
+  readParameter(pnh_, "dnn_config", p.dnn.config, "a path");
+  readParameter(pnh_, "dnn_width", p.dnn.input_width, "an integer >= 1");
+  readParameter(pnh_, "dnn_height", p.dnn.input_height, "an integer >= 1");
+  readParameter(pnh_, "dnn_class", p.dnn.person_class, "an integer >= 0");
+  readParameter(pnh_, "dnn_scale", p.dnn.scale, "a number");
+  readParameter(pnh_, "dnn_floor", p.dnn.confidence_floor, "a number in [0, 1]");
+  readParameter(pnh_, "dnn_swap_rb", p.dnn.swap_rb, "true or false");
+  readParameter(pnh_, "dnn_multiply_objectness", p.dnn.multiply_objectness, "true or false");
+  readParameter(pnh_, "target_timeout", target_timeout_, "a number > 0");
+  readParameter(pnh_, "queue_size", queue_size_, "an integer in [1, 1000]");
   if (queue_size_ < 1 || queue_size_ > 1000)
     throw std::invalid_argument(parameterError("~queue_size", std::to_string(queue_size_), "an integer in [1, 1000]"));
   if (!(target_timeout_ > 0.0))

@@ -1,4 +1,4 @@
-#include "reliability_fusion/fusion_ros.h"
+#include "reliability_fusion/ros/fusion_ros.h"
 
 #include <algorithm>
 #include <cmath>

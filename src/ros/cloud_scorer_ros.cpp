@@ -1,0 +1,257 @@
+#include "reliability_fusion/ros/cloud_scorer_ros.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include <geometry_msgs/PointStamped.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include "reliability_fusion/fusion_parameters.h"
+#include "reliability_fusion/ros/conversions.h"
+#include "reliability_fusion/ros/parameters.h"
+
+namespace reliability_fusion
+{
+
+
+CloudScorerRos::CloudScorerRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, const std::string& name)
+  : nh_(nh), pnh_(pnh), name_(name)
+{
+}
+
+CloudScorerRos::~CloudScorerRos()
+{
+  diagnostics_timer_.stop();
+  cloud_sub_.shutdown();
+}
+
+void CloudScorerRos::initialize()
+{
+  CloudScorerParameters& p = parameters_;
+  readParameter(pnh_, "modality", modality_, "a non-empty string");
+  readParameter(pnh_, "base_frame", base_frame_, "a frame id (empty: no transform)");
+  readParameter(pnh_, "up_axis", up_axis_, "'auto', 'z' or '-y'");
+  if (up_axis_ != "auto" && up_axis_ != "z" && up_axis_ != "-y")
+    throw std::invalid_argument(parameterError("~up_axis", "'" + up_axis_ + "'", "'auto', 'z' or '-y'"));
+  readParameter(pnh_, "transform_timeout", transform_timeout_, "a number in [0, 1] s");
+  if (!(transform_timeout_ >= 0.0 && transform_timeout_ <= 1.0))
+    throw std::invalid_argument(parameterError("~transform_timeout", transform_timeout_, "in [0, 1] s"));
+  readParameter(pnh_, "queue_size", queue_size_, "an integer in [1, 1000]");
+  if (queue_size_ < 1 || queue_size_ > 1000)
+    throw std::invalid_argument(parameterError("~queue_size", std::to_string(queue_size_), "an integer in [1, 1000]"));
+  readParameter(pnh_, "min_range", p.min_range, "a number");
+  readParameter(pnh_, "max_range", p.max_range, "a number");
+  readParameter(pnh_, "max_height", p.max_height, "a number");
+  readParameter(pnh_, "voxel_size", p.voxel_size, "a number");
+  readParameter(pnh_, "ground_method", p.ground_method, "'ransac' or 'height_band'");
+  readParameter(pnh_, "ground_band", p.ground_band, "a number");
+  readParameter(pnh_, "ground_z", p.ground_z, "a number");
+  readParameter(pnh_, "clustering", p.clustering, "'grid' or 'euclidean'");
+  readParameter(pnh_, "cluster_tolerance", p.cluster_tolerance, "a number");
+  readParameter(pnh_, "min_cluster_points", p.min_cluster_points, "an integer");
+  readParameter(pnh_, "fov_min_deg", p.fov_min_deg, "a number");
+  readParameter(pnh_, "fov_max_deg", p.fov_max_deg, "a number");
+  readParameter(pnh_, "start_score", p.start_score, "a number");
+  readParameter(pnh_, "gate", p.gate, "a number");
+  readParameter(pnh_, "lost_clouds", p.lost_clouds, "an integer");
+  readParameter(pnh_, "density_reference", p.density_reference, "a number");
+  // person-likeness features and weights (see README: the point-cloud scorer)
+  readParameter(pnh_, "top_min", p.top_min, "a number");
+  readParameter(pnh_, "top_max", p.top_max, "a number");
+  readParameter(pnh_, "bottom_max", p.bottom_max, "a number");
+  readParameter(pnh_, "width_min", p.width_min, "a number");
+  readParameter(pnh_, "width_max", p.width_max, "a number");
+  readParameter(pnh_, "extent_max", p.extent_max, "a number");
+  readParameter(pnh_, "head_ratio_max", p.head_ratio_max, "a number");
+  readParameter(pnh_, "support_points", p.support_points, "a number");
+  readParameter(pnh_, "soft", p.soft, "a number");
+  readParameter(pnh_, "split_extent", p.split_extent, "a number");
+  readParameter(pnh_, "ground_tolerance", p.ground_tolerance, "a number");
+  readParameter(pnh_, "ground_max_tilt_deg", p.ground_max_tilt_deg, "a number");
+  readParameter(pnh_, "ground_fallback_percentile", p.ground_fallback_percentile, "a number");
+  readParameter(pnh_, "ground_sample", p.ground_sample, "an integer");
+  readParameter(pnh_, "match_score", p.match_score, "a number");
+  readParameter(pnh_, "weight_top", p.weight_top, "a number");
+  readParameter(pnh_, "weight_bottom", p.weight_bottom, "a number");
+  readParameter(pnh_, "weight_width", p.weight_width, "a number");
+  readParameter(pnh_, "weight_extent", p.weight_extent, "a number");
+  readParameter(pnh_, "weight_density", p.weight_density, "a number");
+  readParameter(pnh_, "weight_coverage", p.weight_coverage, "a number");
+  readParameter(pnh_, "weight_head", p.weight_head, "a number");
+  readParameter(pnh_, "weight_support", p.weight_support, "a number");
+  if (up_axis_ != "auto")
+    p.up_axis = up_axis_;
+  try
+  {
+    scorer_ = std::make_unique<CloudScorer>(p);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument(std::string("~") + e.what());
+  }
+  if (p.ground_method == "height_band" && base_frame_.empty())
+    throw std::invalid_argument(parameterError("~ground_method", "'height_band'", "'ransac' when ~base_frame is empty"));
+  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh_);
+  diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_, name_);
+  diagnostics_->setHardwareID("reliability_fusion");
+  diagnostics_->add("cloud scorer", this, &CloudScorerRos::diagnose);
+  diagnostics_timer_ =
+      nh_.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) { diagnostics_->update(); });
+  std::lock_guard<std::mutex> lock(connect_mutex_);
+  auto connect = [this](const ros::SingleSubscriberPublisher&) { connectCallback(); };
+  score_pub_ = nh_.advertise<ModalityScore>("score", 10, connect, connect);
+  target_pub_ = nh_.advertise<geometry_msgs::PointStamped>("target", 10, connect, connect);
+  person_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("person_cloud", 2, connect, connect);
+  clusters_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("clusters", 2, connect, connect);
+  ROS_INFO("%s: cloud scorer on %s -> %s (base frame '%s')", name_.c_str(), nh_.resolveName("points").c_str(),
+           score_pub_.getTopic().c_str(), base_frame_.c_str());
+}
+
+void CloudScorerRos::connectCallback()
+{
+  std::lock_guard<std::mutex> lock(connect_mutex_);
+  const bool wanted = score_pub_.getNumSubscribers() + target_pub_.getNumSubscribers() +
+                          person_pub_.getNumSubscribers() + clusters_pub_.getNumSubscribers() >
+                      0;
+  if (wanted && !cloud_sub_)
+    cloud_sub_ = nh_.subscribe<sensor_msgs::PointCloud2>("points", static_cast<uint32_t>(queue_size_),
+                                                         &CloudScorerRos::cloudCallback, this);
+  else if (!wanted && cloud_sub_)
+    cloud_sub_.shutdown();
+}
+
+sensor_msgs::PointCloud2ConstPtr CloudScorerRos::lastCloud() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return last_cloud_;
+}
+
+void CloudScorerRos::cloudCallback(const sensor_msgs::PointCloud2ConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  last_cloud_ = msg;
+  std::vector<Eigen::Vector3f> points;
+  try
+  {
+    points = cloudToPoints(*msg);
+  }
+  catch (const std::exception& e)
+  {
+    ++bad_clouds_;
+    last_bad_cloud_ = e.what();
+    ROS_WARN_THROTTLE(5.0, "%s: skipped a cloud: %s", name_.c_str(), e.what());
+    return;
+  }
+  std::optional<Eigen::Isometry3f> to_base;
+  if (!base_frame_.empty() && msg->header.frame_id != base_frame_)
+  {
+    try
+    {
+      const auto t = tf_buffer_->lookupTransform(base_frame_, msg->header.frame_id, msg->header.stamp,
+                                                 ros::Duration(transform_timeout_));
+      to_base = tf2::transformToEigen(t).cast<float>();
+    }
+    catch (const tf2::TransformException& e)
+    {
+      ++tf_failures_;
+      ROS_WARN_THROTTLE(5.0, "%s: skipped a cloud: no transform %s -> %s (%s)", name_.c_str(),
+                        msg->header.frame_id.c_str(), base_frame_.c_str(), e.what());
+      return;
+    }
+  }
+  else if (!base_frame_.empty())
+  {
+    to_base = Eigen::Isometry3f::Identity();
+  }
+  if (up_axis_ == "auto" && !to_base)
+  {
+    // REP 103: optical frames look along z with y down
+    const bool optical = msg->header.frame_id.find("optical") != std::string::npos;
+    if ((parameters_.up_axis == "-y") != optical)
+    {
+      parameters_.up_axis = optical ? "-y" : "z";
+      scorer_ = std::make_unique<CloudScorer>(parameters_);
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  CloudScore r;
+  try
+  {
+    r = scorer_->process(points, to_base);
+  }
+  catch (const std::exception& e)
+  {
+    ++bad_clouds_;
+    last_bad_cloud_ = e.what();
+    ROS_WARN_THROTTLE(5.0, "%s: skipped a cloud: %s", name_.c_str(), e.what());
+    return;
+  }
+  last_processing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ++clouds_;
+  no_ground_ += r.ground_found ? 0 : 1;
+  detected_ += r.detected ? 1 : 0;
+
+  // positions are published in ~base_frame when there is one, else in the cloud's frame
+  const Eigen::Isometry3f out_tf = to_base ? *to_base : Eigen::Isometry3f::Identity();
+  std_msgs::Header header = msg->header;
+  if (to_base)
+    header.frame_id = base_frame_;
+  ModalityScore::Ptr score(new ModalityScore);
+  score->header = header;
+  score->modality = modality_;
+  score->detected = r.detected;
+  score->score = r.detected ? r.score : 0.0f;
+  score->track_id = r.track_id;
+  if (r.detected)
+  {
+    const Eigen::Vector3f p = out_tf * r.position;
+    score->has_position = true;
+    score->position.x = p.x();
+    score->position.y = p.y();
+    score->position.z = p.z();
+    geometry_msgs::PointStamped::Ptr target(new geometry_msgs::PointStamped);
+    target->header = header;
+    target->point = score->position;
+    target_pub_.publish(target);
+  }
+  score_pub_.publish(score);
+  if (person_pub_.getNumSubscribers() > 0)
+  {
+    static const std::vector<Eigen::Vector3f> none;
+    const auto& person = r.detected ? r.clusters[static_cast<std::size_t>(r.tracked)].cloud : none;
+    person_pub_.publish(sensor_msgs::PointCloud2::Ptr(new sensor_msgs::PointCloud2(pointsToCloud(msg->header, person))));
+  }
+  if (clusters_pub_.getNumSubscribers() > 0)
+  {
+    std::vector<Eigen::Vector3f> points;
+    std::vector<float> scores;  // colour by score in rviz (Intensity)
+    for (const auto& c : r.clusters)
+    {
+      points.insert(points.end(), c.cloud.begin(), c.cloud.end());
+      scores.insert(scores.end(), c.cloud.size(), c.score);
+    }
+    clusters_pub_.publish(
+        sensor_msgs::PointCloud2::Ptr(new sensor_msgs::PointCloud2(pointsToCloud(msg->header, points, &scores))));
+  }
+}
+
+void CloudScorerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  status.add("clouds", static_cast<unsigned>(clouds_));
+  status.add("detected clouds", static_cast<unsigned>(detected_));
+  status.add("bad clouds", static_cast<unsigned>(bad_clouds_));
+  status.add("last bad cloud", last_bad_cloud_);
+  status.add("transform failures", static_cast<unsigned>(tf_failures_));
+  status.add("clouds without ground", static_cast<unsigned>(no_ground_));
+  status.addf("processing (ms)", "%.1f", last_processing_ms_);
+  if ((bad_clouds_ > 0 || tf_failures_ > 0) && clouds_ == 0)
+    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "no usable cloud: " + last_bad_cloud_);
+  else if (bad_clouds_ > 0 || tf_failures_ > 0)
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "some clouds were skipped");
+  else
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "scoring");
+}
+
+}  // namespace reliability_fusion
