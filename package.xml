@@ -31,6 +31,10 @@
   <depend>cv_bridge</depend>
   <depend>rosbag</depend>
   <depend>visualization_msgs</depend>
+  <depend>tf2_msgs</depend>
+  <depend>pcl_conversions</depend>
+  <depend>libpcl-all-dev</depend>
+  <depend>libopencv-dev</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
 
@@ -39,6 +43,5 @@
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
-    <nodelet plugin="${prefix}/test/test_nodelets.xml"/>
   </export>
 </package>

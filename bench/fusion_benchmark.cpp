@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "../test/naive_fusion.h"
-#include "reliability_fusion/fusion_core.h"
+#include "naive_fusion.h"
+#include "reliability_fusion/fusion/fusion_core.h"
 
 namespace
 {
@@ -58,50 +58,68 @@ int main(int argc, char** argv)
   const std::vector<double> scores = makeScores(1 << 16);
   std::printf("fusion step: one new score per modality + one step (median of 5 runs of >= %.2f s each)\n",
               min_seconds);
-  std::printf("%-10s %-7s %14s %16s %14s %16s\n", "modalities", "W", "core ns/step", "naive ns/step",
+  std::printf("%-7s %-10s %-7s %14s %16s %14s %16s\n", "mode", "modalities", "W", "core ns/step", "naive ns/step",
               "naive / core", "core / core(W=5)");
-  for (std::size_t n : { std::size_t(2), std::size_t(8) })
+  for (const auto mode : { reliability_fusion::FusionMode::Thesis, reliability_fusion::FusionMode::Robot })
   {
-    double core_w5 = 0.0;
-    for (std::size_t window : { std::size_t(5), std::size_t(100), std::size_t(10000) })
+    for (std::size_t n : { std::size_t(2), std::size_t(8) })
     {
-      std::vector<std::string> names;
-      for (std::size_t m = 0; m < n; ++m)
-        names.push_back("m" + std::to_string(m));
-      reliability_fusion::FusionParameters p;
-      p.window = window;
-      reliability_fusion::FusionCore core(p, names);
-      naive::NaiveFusion ref(n, window, 0.5, 0.05, 1e-6, 0.0);
-      std::size_t k = 0;
-      for (std::size_t i = 0; i < window + 1; ++i)  // fill every window first
+      double core_w5 = 0.0;
+      for (std::size_t window : { std::size_t(5), std::size_t(100), std::size_t(10000) })
       {
+        std::vector<std::string> names;
         for (std::size_t m = 0; m < n; ++m)
+          names.push_back("m" + std::to_string(m));
+        reliability_fusion::FusionParameters p = reliability_fusion::FusionParameters::defaults(mode);
+        p.window = window;
+        reliability_fusion::FusionCore core(p, names);
+        naive::NaiveFusion ref(n, window, 0.5, 0.05, 1e-6, 0.0);
+        double t = 0.0;
+        std::size_t k = 0;
+        const auto add = [&](std::size_t m, double v) {
+          reliability_fusion::ScoreInput in;
+          in.stamp = t;
+          in.score = v;
+          core.addScore(m, in, t);
+        };
+        for (std::size_t i = 0; i < window + 1; ++i)  // fill every window first
         {
-          core.addScore(m, scores[k & 0xffff]);
-          ref.add(m, scores[k & 0xffff]);
-          ++k;
+          for (std::size_t m = 0; m < n; ++m)
+          {
+            add(m, scores[k & 0xffff]);
+            ref.add(m, scores[k & 0xffff]);
+            ++k;
+          }
+          core.step(t);
+          ref.step();
+          t += 1.0 / 15.0;
         }
-        core.step();
-        ref.step();
+        const double core_ns = nsPerStep(
+            [&] {
+              for (std::size_t m = 0; m < n; ++m)
+                add(m, scores[(k++) & 0xffff]);
+              g_sink = g_sink + core.step(t).fused;
+              t += 1.0 / 15.0;
+            },
+            min_seconds);
+        const bool thesis = mode == reliability_fusion::FusionMode::Thesis;
+        const double naive_ns = thesis ? nsPerStep(
+                                             [&] {
+                                               for (std::size_t m = 0; m < n; ++m)
+                                                 ref.add(m, scores[(k++) & 0xffff]);
+                                               g_sink = g_sink + ref.step().fused;
+                                             },
+                                             min_seconds)
+                                       : 0.0;
+        if (window == 5)
+          core_w5 = core_ns;
+        if (thesis)
+          std::printf("%-7s %-10zu %-7zu %14.1f %16.1f %13.1fx %15.2fx\n", "thesis", n, window, core_ns, naive_ns,
+                      naive_ns / core_ns, core_ns / core_w5);
+        else
+          std::printf("%-7s %-10zu %-7zu %14.1f %16s %14s %15.2fx\n", "robot", n, window, core_ns, "-", "-",
+                      core_ns / core_w5);
       }
-      const double core_ns = nsPerStep(
-          [&] {
-            for (std::size_t m = 0; m < n; ++m)
-              core.addScore(m, scores[(k++) & 0xffff]);
-            g_sink = g_sink + core.step().fused;
-          },
-          min_seconds);
-      const double naive_ns = nsPerStep(
-          [&] {
-            for (std::size_t m = 0; m < n; ++m)
-              ref.add(m, scores[(k++) & 0xffff]);
-            g_sink = g_sink + ref.step().fused;
-          },
-          min_seconds);
-      if (window == 5)
-        core_w5 = core_ns;
-      std::printf("%-10zu %-7zu %14.1f %16.1f %13.1fx %15.2fx\n", n, window, core_ns, naive_ns, naive_ns / core_ns,
-                  core_ns / core_w5);
     }
   }
   return 0;

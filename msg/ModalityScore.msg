@@ -3,7 +3,8 @@
 std_msgs/Header header
 # Name of the modality (e.g. "camera", "cloud"); must match the fusion topic it is sent on.
 string modality
-# false: the scorer looked and saw no person (`score` is then ignored or taken as 0, see ~no_detection).
+# false: the scorer looked and saw no person (robot mode: a score of 0, evidence of absence; thesis
+# mode: missing; see ~no_detection). `score` is then ignored.
 bool detected
 # Person score in [0, 1]; values outside are clamped, NaN and infinities rejected by the fusion.
 float32 score

@@ -1,9 +1,11 @@
 #!/usr/bin/python3
-"""Turns the demo's FusedScore CSV (record_fused.py) into a PNG plot and a text summary.
+"""Turns a FusedScore CSV (record_fused.py) into a PNG plot and a text summary.
 
-usage: plot_demo.py FUSED.csv PLOT.png SUMMARY.txt
-The plot: each modality's newest score, the fused score, the average and max baselines, the
-threshold; shaded where a modality was unreliable (present with a window std above 0.05)."""
+usage: plot_demo.py FUSED.csv PLOT.png SUMMARY.txt [--phases A,B]
+The plot: each modality's newest score, the fused score with its confidence band, the average and
+max baselines, the thresholds, and the level (CLEAR / SLOW / BRAKE) as a strip below. With
+--phases A,B (fractions of the run, the demo bag's layout is 0.25,0.75) the summary gives the
+levels before A (nobody), between A and B (people in view) and after B (nobody again)."""
 import csv
 import math
 import sys
@@ -12,51 +14,103 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-src, png, summary_path = sys.argv[1], sys.argv[2], sys.argv[3]
-rows = list(csv.DictReader(open(src)))
-if not rows:
-    sys.exit("plot_demo: no FusedScore recorded in %s" % src)
-names = [h[len("present_"):] for h in rows[0] if h.startswith("present_")]
-t0 = float(rows[0]["stamp"])
-t = [float(r["stamp"]) - t0 for r in rows]
-f = lambda v: float(v) if v not in ("", "nan") else math.nan
-fig, ax = plt.subplots(figsize=(11, 5))
-colours = {"camera": "tab:orange", "cloud": "tab:blue"}
-for n in names:
-    ax.plot(t, [f(r["latest_" + n]) for r in rows], ".", ms=3, color=colours.get(n), label=n + " (newest score)")
-    # shade where this modality was unreliable
-    for i, r in enumerate(rows[:-1]):
-        v = f(r["variance_" + n])
-        if r["present_" + n] == "1" and not math.isnan(v) and math.sqrt(v) > 0.05:
-            ax.axvspan(t[i], t[i + 1], color=colours.get(n, "grey"), alpha=0.12, lw=0)
-ax.plot(t, [f(r["score"]) for r in rows], "-", color="tab:red", lw=2, label="fused I(T)")
-ax.plot(t, [f(r["average"]) for r in rows], "-", color="tab:green", lw=1, label="average")
-ax.plot(t, [f(r["maximum"]) for r in rows], ":", color="darkred", lw=1, label="max")
-ax.axhline(float(rows[0]["threshold"]), color="k", ls="--", lw=1, label="threshold")
-ax.set_xlabel("time (s)")
-ax.set_ylabel("score")
-ax.set_ylim(-0.02, 1.02)
-ax.set_title("reliability_fusion demo: shaded = a modality present but unsteady (window std > 0.05)")
-ax.legend(loc="lower right", fontsize=8, ncol=2)
-fig.tight_layout()
-fig.savefig(png, dpi=100)
+LEVELS = ["CLEAR", "SLOW", "BRAKE"]
+LEVEL_COLOURS = ["tab:green", "gold", "tab:red"]
 
-levels = ["CLEAR", "SLOW", "BRAKE"]
-counts = [sum(1 for r in rows if int(r["level"]) == k) for k in range(3)]
-latencies = []
-for r in rows:
-    ages = [f(r["age_" + n]) for n in names if r["present_" + n] == "1"]
-    ages = [a for a in ages if not math.isnan(a) and a >= 0]
-    if ages:
-        latencies.append(min(ages))
-with open(summary_path, "w") as s:
-    s.write("reliability_fusion demo: %d fusion steps over %.1f s\n" % (len(rows), t[-1]))
-    for k in range(3):
-        s.write("  %-5s %4d steps (%.0f%%)\n" % (levels[k], counts[k], 100.0 * counts[k] / len(rows)))
-    s.write("  detected (I >= threshold): %d steps\n" % sum(1 for r in rows if r["detected"] == "1"))
+
+def number(v):
+    return float(v) if v not in ("", "nan") else math.nan
+
+
+def main(argv):
+    if len(argv) > 1 and argv[1] in ("-h", "--help"):
+        print(__doc__)
+        return 0
+    if len(argv) < 4:
+        print(__doc__, file=sys.stderr)
+        return 2
+    src, png, summary_path = argv[1], argv[2], argv[3]
+    phases = None
+    if len(argv) > 5 and argv[4] == "--phases":
+        phases = [float(x) for x in argv[5].split(",")]
+    rows = list(csv.DictReader(open(src)))
+    if not rows:
+        print("plot_demo: no FusedScore recorded in %s" % src, file=sys.stderr)
+        return 1
+    plot(rows, png)
+    text = summary(rows, phases)
+    with open(summary_path, "w") as s:
+        s.write(text)
+    print(text, end="")
+    return 0
+
+
+def plot(rows, png):
+    names = [h[len("present_"):] for h in rows[0] if h.startswith("present_")]
+    t0 = float(rows[0]["stamp"])
+    t = [float(r["stamp"]) - t0 for r in rows]
+    fig, (ax, lv) = plt.subplots(2, 1, figsize=(11, 5.5), sharex=True, gridspec_kw={"height_ratios": [5, 1]})
+    colours = {"camera": "tab:orange", "cloud": "tab:blue", "laser": "tab:purple"}
     for n in names:
-        s.write("  %s present in %d steps\n" % (n, sum(1 for r in rows if r["present_" + n] == "1")))
+        ax.plot(t, [number(r["latest_" + n]) for r in rows], ".", ms=3, color=colours.get(n),
+                label=n + " (newest score)")
+    fused = [number(r["score"]) for r in rows]
+    post = [number(r.get("posterior_variance", r["variance"])) for r in rows]
+    lo = [max(0.0, f - 1.5 * math.sqrt(max(v, 0.0))) for f, v in zip(fused, post)]
+    hi = [min(1.0, f + 1.5 * math.sqrt(max(v, 0.0))) for f, v in zip(fused, post)]
+    ax.fill_between(t, lo, hi, color="tab:red", alpha=0.12, lw=0, label="fused +- 1.5 std")
+    ax.plot(t, fused, "-", color="tab:red", lw=2, label="fused (%s mode)" % rows[0].get("mode", "thesis"))
+    ax.plot(t, [number(r["average"]) for r in rows], "-", color="tab:green", lw=1, label="average")
+    ax.plot(t, [number(r["maximum"]) for r in rows], ":", color="darkred", lw=1, label="max")
+    ax.axhline(0.7, color="k", ls="--", lw=0.8, label="brake / slow thresholds")
+    ax.axhline(0.3, color="k", ls="--", lw=0.8)
+    ax.set_ylabel("score")
+    ax.set_ylim(-0.02, 1.02)
+    ax.set_title("reliability_fusion: scores, fused estimate and the level it gives the robot")
+    ax.legend(loc="center left", fontsize=8, ncol=2)
+    for i in range(len(rows) - 1):
+        lv.axvspan(t[i], t[i + 1], color=LEVEL_COLOURS[int(rows[i]["level"])], lw=0)
+    lv.set_yticks([])
+    lv.set_ylabel("level")
+    lv.set_xlabel("time (s)   level: green CLEAR, yellow SLOW, red BRAKE")
+    fig.tight_layout()
+    fig.savefig(png, dpi=100)
+
+
+def counts(rows):
+    c = [sum(1 for r in rows if int(r["level"]) == k) for k in range(3)]
+    n = max(1, len(rows))
+    return ", ".join("%s %.0f%%" % (LEVELS[k], 100.0 * c[k] / n) for k in range(3))
+
+
+def summary(rows, phases):
+    names = [h[len("present_"):] for h in rows[0] if h.startswith("present_")]
+    t0 = float(rows[0]["stamp"])
+    duration = float(rows[-1]["stamp"]) - t0
+    out = ["reliability_fusion demo: %d fusion steps over %.1f s (%s mode)" % (len(rows), duration,
+                                                                                rows[0].get("mode", "thesis"))]
+    out.append("  levels: " + counts(rows))
+    if phases:
+        a, b = phases[0] * duration, phases[1] * duration
+        parts = [("nobody", 0.0, a), ("people in view", a, b), ("nobody again", b, duration + 1.0)]
+        for name, start, end in parts:
+            part = [r for r in rows if start <= float(r["stamp"]) - t0 < end]
+            if part:
+                out.append("  %-15s %5.1f-%5.1f s: %s" % (name, start, min(end, duration), counts(part)))
+    out.append("  detected (score >= threshold): %d steps" % sum(1 for r in rows if r["detected"] == "1"))
+    for n in names:
+        out.append("  %s present in %d steps" % (n, sum(1 for r in rows if r["present_" + n] == "1")))
+    latencies = []
+    for r in rows:
+        ages = [number(r["age_" + n]) for n in names if r["present_" + n] == "1"]
+        ages = [x for x in ages if not math.isnan(x) and x >= 0]
+        if ages:
+            latencies.append(min(ages))
     if latencies:
-        s.write("  mean latency from sensor stamp to fused output: %.1f ms (newest present score, %d steps)\n"
-                % (1000.0 * sum(latencies) / len(latencies), len(latencies)))
-print(open(summary_path).read(), end="")
+        out.append("  mean age of the freshest score at a fusion step: %.1f ms (%d steps)"
+                   % (1000.0 * sum(latencies) / len(latencies), len(latencies)))
+    return "\n".join(out) + "\n"
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

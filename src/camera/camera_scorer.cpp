@@ -8,7 +8,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "reliability_fusion/fusion_parameters.h"
+#include "reliability_fusion/common/parameter_error.h"
 
 namespace reliability_fusion
 {

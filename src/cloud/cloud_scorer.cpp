@@ -15,7 +15,7 @@
 #include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
-#include "reliability_fusion/fusion_parameters.h"
+#include "reliability_fusion/common/parameter_error.h"
 
 namespace reliability_fusion
 {

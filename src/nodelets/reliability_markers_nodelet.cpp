@@ -10,7 +10,7 @@
 #include <ros/ros.h>
 
 #include "reliability_fusion/FusedScore.h"
-#include "reliability_fusion/fusion_parameters.h"
+#include "reliability_fusion/fusion/fusion_parameters.h"
 #include "reliability_fusion/ros/markers.h"
 #include "reliability_fusion/ros/parameters.h"
 
@@ -30,7 +30,8 @@ private:
                        std::make_pair("body_radius", &style_.body_radius),
                        std::make_pair("head_radius", &style_.head_radius),
                        std::make_pair("modality_radius", &style_.modality_radius),
-                       std::make_pair("reliable_std", &style_.map.reliable_std) })
+                       std::make_pair("reliable_std", &style_.map.reliable_std),
+                       std::make_pair("robot_reliable_std", &style_.map.robot_reliable_std) })
       {
         readParameter(pnh, p.first, *p.second, "a number > 0");
         if (!(*p.second > 0.0) || !std::isfinite(*p.second))

@@ -1,4 +1,4 @@
-// ScoreSimulator: the thesis' simulated modality (method.md section 7) as a ModalityScore stream:
+// ScoreSimulator: the thesis' simulated modality (docs/method.md section 7) as a ModalityScore stream:
 // four phases of ~phase_length frames with scores clamp(mu + sigma z, 0, 1), mu and sigma from the
 // pattern's levels for the four letters of ~means and ~stds, z from the seeded generator of the
 // evaluation (identical on every machine); the four phases repeat.
@@ -13,8 +13,8 @@
 #include <ros/ros.h>
 
 #include "reliability_fusion/ModalityScore.h"
-#include "reliability_fusion/evaluation.h"
-#include "reliability_fusion/fusion_parameters.h"
+#include "reliability_fusion/evaluation/evaluation.h"
+#include "reliability_fusion/ros/parameters.h"
 
 namespace reliability_fusion
 {
@@ -28,24 +28,33 @@ private:
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     try
     {
-      pnh.param("modality", modality_, std::string("sim"));
-      pnh.param("pattern", condition_.pattern, 1);
-      pnh.param("means", condition_.means, std::string("llhh"));
-      pnh.param("stds", condition_.stds, std::string("hhll"));
-      pnh.param("phase_length", phase_length_, 140);
+      readParameter(pnh, "modality", modality_, "a non-empty name");
+      readParameter(pnh, "pattern", condition_.pattern, "1 or 2");
+      readParameter(pnh, "means", condition_.means, "four letters of l, m, h");
+      readParameter(pnh, "stds", condition_.stds, "four letters of l, m, h");
+      readParameter(pnh, "phase_length", phase_length_, ">= 1");
       int seed = 1;
-      pnh.param("seed", seed, 1);
+      readParameter(pnh, "seed", seed, ">= 0");
       double rate = 15.0;
-      pnh.param("rate", rate, 15.0);
-      pnh.param("frame_id", frame_id_, std::string("base_link"));
-      std::vector<double> position;
+      readParameter(pnh, "rate", rate, "in (0, 1000] Hz");
+      readParameter(pnh, "frame_id", frame_id_, "a frame id");
+      XmlRpc::XmlRpcValue position;
       if (pnh.getParam("position", position))
       {
-        if (position.size() != 3)
-          throw std::invalid_argument(parameterError("~position", std::to_string(position.size()) + " values",
-                                                     "[x, y, z]"));
-        position_ = position;
+        if (position.getType() != XmlRpc::XmlRpcValue::TypeArray || position.size() != 3)
+          throw std::invalid_argument(parameterError("~position", describe(position), "[x, y, z]"));
+        for (int i = 0; i < 3; ++i)
+        {
+          if (position[i].getType() != XmlRpc::XmlRpcValue::TypeDouble &&
+              position[i].getType() != XmlRpc::XmlRpcValue::TypeInt)
+            throw std::invalid_argument(parameterError("~position", describe(position), "[x, y, z] numbers"));
+          position_.resize(3);
+          position_[i] = position[i].getType() == XmlRpc::XmlRpcValue::TypeInt ? static_cast<int>(position[i])
+                                                                                : static_cast<double>(position[i]);
+        }
       }
+      if (modality_.empty())
+        throw std::invalid_argument(parameterError("~modality", "''", "a non-empty name"));
       try
       {
         validateCondition(condition_);
@@ -95,8 +104,8 @@ private:
     ++frame_;
   }
 
-  std::string modality_, frame_id_;
-  Condition condition_;
+  std::string modality_ = "sim", frame_id_ = "base_link";
+  Condition condition_{ 1, "llhh", "hhll" };
   int phase_length_ = 140;
   std::vector<double> position_;
   std::unique_ptr<SeededRandom> random_;

@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
-#include "reliability_fusion/fusion_parameters.h"
+#include "reliability_fusion/common/parameter_error.h"
 #include "reliability_fusion/ros/parameters.h"
 
 namespace reliability_fusion

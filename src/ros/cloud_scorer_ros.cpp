@@ -6,7 +6,7 @@
 #include <geometry_msgs/PointStamped.h>
 #include <tf2_eigen/tf2_eigen.h>
 
-#include "reliability_fusion/fusion_parameters.h"
+#include "reliability_fusion/common/parameter_error.h"
 #include "reliability_fusion/ros/conversions.h"
 #include "reliability_fusion/ros/parameters.h"
 

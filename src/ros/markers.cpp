@@ -41,7 +41,10 @@ visualization_msgs::MarkerArray toMarkers(const FusedScore& f, const MarkerStyle
   // only data older than ~timeout (or none) makes the person red.
   const bool fresh = age >= 0.0 && age <= style.timeout;
   const unsigned present = fresh ? std::max(1u, f.num_present) : 0u;
-  const Reliability r = fusedReliability(f.score, f.variance, f.threshold, present, style.map);
+  // FusedScores without a mode (recorded before it existed) are thesis mode.
+  const bool robot = f.mode == "robot";
+  const Reliability r = fusedReliability(f.score, robot ? f.posterior_variance : f.variance, f.threshold, present,
+                                         robot, style.map);
   const auto colour = colourOf(r, age, style.timeout, style.map);
   static const char* levels[] = { "CLEAR", "SLOW", "BRAKE" };
   if (f.has_position)
@@ -106,7 +109,7 @@ visualization_msgs::MarkerArray toMarkers(const FusedScore& f, const MarkerStyle
       m.action = visualization_msgs::Marker::ADD;
       m.pose.position = s.position;
       m.scale.x = m.scale.y = m.scale.z = 2 * style.modality_radius;
-      setColour(m, colourOf(modalityReliability(s.present, s.variance, style.map), s.age, style.timeout, style.map));
+      setColour(m, colourOf(modalityReliability(s.present, s.variance, robot, style.map), s.age, style.timeout, style.map));
     }
     else if (gone)
     {

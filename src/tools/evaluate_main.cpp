@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "reliability_fusion/evaluation.h"
+#include "reliability_fusion/evaluation/evaluation.h"
 
 int main(int argc, char** argv)
 {

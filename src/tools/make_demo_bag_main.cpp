@@ -1,21 +1,24 @@
-// make_demo_bag: builds the demo bag on the user's machine (nothing large is committed).
-//   /camera/image_raw, /camera/camera_info  real frames of Debian's vtest.avi (people walking)
-//   /lidar/points                           a generated 32-beam scan of a hallway with a person
-//                                           walking towards the robot from 10 m to 2 m; the cloud is
-//                                           clean, then sparse and noisy (a low-reflectivity coat:
-//                                           70% dropout, 5 cm range noise), then clean again
-//   /tf_static                              base_link -> lidar (1.0 m up), base_link -> camera_optical
-// Deterministic for a seed. Usage: make_demo_bag OUT.bag [--seconds S (12)] [--rate HZ (10)] [--seed N (1)]
-//                                  [--video vtest.avi]
+// make_demo_bag: builds the demo bag on the user's machine (nothing large is committed). The scene
+// follows a person who comes and goes:
+//   first quarter   nobody in view: the camera sees the empty scene (the per-pixel median of Debian's
+//                   vtest.avi, i.e. its real background without the walkers), the LiDAR an empty hallway
+//   middle half     people in view: real vtest.avi frames; a generated 32-beam LiDAR scan of a person
+//                   walking towards the robot from 10 m to 2 m, clean, then sparse and noisy (a
+//                   low-reflectivity coat: 70% dropout, 5 cm range noise), then clean again
+//   last quarter    nobody again (the background; the empty hallway)
+//   /tf_static      base_link -> lidar (1.0 m up), base_link -> camera_optical (1.2 m up)
+// Deterministic for a seed.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <cv_bridge/cv_bridge.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 #include <rosbag/bag.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -23,55 +26,66 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include "reliability_fusion/cloud/synthetic_scene.h"
+#include "reliability_fusion/common/parameter_error.h"
+#include "reliability_fusion/io/command_line.h"
 #include "reliability_fusion/ros/conversions.h"
 
 using namespace reliability_fusion;
 
-int main(int argc, char** argv)
+namespace
+{
+const char* kUsage =
+    "usage: make_demo_bag OUT.bag [options]\n"
+    "Writes the demo bag: nobody (first quarter), people (middle half), nobody (last quarter); the\n"
+    "camera from Debian's vtest.avi (its median background while nobody is in view), a generated\n"
+    "32-beam LiDAR of a hallway, /tf_static.\n"
+    "  --seconds S        length, in (0, 3600] (default 16)\n"
+    "  --camera-rate HZ   camera frames per second, in (0, 60] (default 15)\n"
+    "  --lidar-rate HZ    LiDAR scans per second, in (0, 60] (default 10)\n"
+    "  --rate HZ          both rates at once\n"
+    "  --seed N           seed of the LiDAR noise (default 1)\n"
+    "  --video FILE       the video (default /usr/share/doc/opencv-doc/examples/data/vtest.avi)\n"
+    "exit status: 0 ok, 2 bad option or unreadable video (a one-line message)\n";
+
+struct Options
 {
   std::string out, video = "/usr/share/doc/opencv-doc/examples/data/vtest.avi";
-  double seconds = 12.0, rate = 10.0;
+  double seconds = 16.0, camera_rate = 15.0, lidar_rate = 10.0;
   unsigned seed = 1;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h")
-    {
-      std::cout << "usage: make_demo_bag OUT.bag [--seconds S (12)] [--rate HZ (10)] [--seed N (1)] [--video FILE]\n";
-      return 0;
-    }
-    if (a.rfind("--", 0) == 0 && i + 1 < argc)
-    {
-      const std::string v = argv[++i];
-      if (a == "--seconds") seconds = std::atof(v.c_str());
-      else if (a == "--rate") rate = std::atof(v.c_str());
-      else if (a == "--seed") seed = static_cast<unsigned>(std::atoi(v.c_str()));
-      else if (a == "--video") video = v;
-      else
-      {
-        std::cerr << "make_demo_bag: unknown option " << a << "\n";
-        return 2;
-      }
-      continue;
-    }
-    out = a;
-  }
-  if (out.empty() || !(seconds > 0.0) || !(rate > 0.0 && rate <= 30.0))
-  {
-    std::cerr << "make_demo_bag: usage: make_demo_bag OUT.bag [--seconds S] [--rate HZ (0, 30]] [--seed N]\n";
-    return 2;
-  }
-  cv::VideoCapture cap(video);
-  if (!cap.isOpened())
-  {
-    std::cerr << "make_demo_bag: cannot read " << video << " (scripts/install-deps installs opencv-doc)\n";
-    return 2;
-  }
-  ros::Time::init();
-  rosbag::Bag bag(out, rosbag::bagmode::Write);
-  const ros::Time t0(1700000000, 0);
+};
 
-  // static transforms
+Options parse(const std::vector<std::string>& args, bool& help)
+{
+  const CommandLine cl(args, { "--seconds", "--camera-rate", "--lidar-rate", "--rate", "--seed", "--video" });
+  help = cl.help();
+  Options o;
+  o.seconds = cl.number("--seconds", o.seconds);
+  o.camera_rate = o.lidar_rate = cl.number("--rate", 0.0);
+  if (!cl.value("--rate"))
+  {
+    o.camera_rate = 15.0;
+    o.lidar_rate = 10.0;
+  }
+  o.camera_rate = cl.number("--camera-rate", o.camera_rate);
+  o.lidar_rate = cl.number("--lidar-rate", o.lidar_rate);
+  o.seed = static_cast<unsigned>(std::min<std::size_t>(cl.count("--seed", 1), 0xffffffffu));
+  if (const auto v = cl.value("--video"))
+    o.video = *v;
+  if (help)
+    return o;
+  if (cl.positionals().size() != 1)
+    throw std::invalid_argument("give exactly one output bag (see --help)");
+  o.out = cl.positionals()[0];
+  if (!(o.seconds > 0.0 && o.seconds <= 3600.0))
+    throw std::invalid_argument(parameterError("--seconds", o.seconds, "in (0, 3600]"));
+  for (double r : { o.camera_rate, o.lidar_rate })
+    if (!(r > 0.0 && r <= 60.0))
+      throw std::invalid_argument(parameterError("--camera-rate/--lidar-rate", r, "in (0, 60] Hz"));
+  return o;
+}
+
+tf2_msgs::TFMessage staticTransforms(const ros::Time& t0)
+{
   tf2_msgs::TFMessage tf;
   geometry_msgs::TransformStamped lidar;
   lidar.header.stamp = t0;
@@ -91,61 +105,140 @@ int main(int argc, char** argv)
   cam.transform.rotation.z = -0.5;
   cam.transform.rotation.w = 0.5;
   tf.transforms.push_back(cam);
-  bag.write("/tf_static", t0, tf);
+  return tf;
+}
 
-  std::mt19937 rng(seed);
-  const int frames = static_cast<int>(std::round(seconds * rate));
-  LidarModel l;
-  l.beams = 32;
-  l.min_elevation_deg = -25.0f;
-  l.max_elevation_deg = 10.0f;
-  l.azimuth_steps = 450;
-  l.min_azimuth_deg = -90.0f;
-  l.max_azimuth_deg = 90.0f;
-  for (int k = 0; k < frames; ++k)
+/// The scene without its walkers: the per-pixel median of frames spread over the whole video.
+cv::Mat medianBackground(cv::VideoCapture& cap)
+{
+  const int total = std::max(1, static_cast<int>(cap.get(cv::CAP_PROP_FRAME_COUNT)));
+  std::vector<cv::Mat> samples;
+  for (int k = 0; k < 31; ++k)
   {
-    const ros::Time t = t0 + ros::Duration(k / rate);
-    cv::Mat frame;
-    if (!cap.read(frame))
+    cap.set(cv::CAP_PROP_POS_FRAMES, static_cast<double>(k) * total / 31);
+    cv::Mat f;
+    if (cap.read(f) && !f.empty())
+      samples.push_back(f.clone());
+  }
+  cap.set(cv::CAP_PROP_POS_FRAMES, 0);
+  if (samples.empty())
+    throw std::runtime_error("the video has no frame");
+  cv::Mat out = samples[0].clone();
+  std::vector<uint8_t> v(samples.size());
+  for (int i = 0; i < out.rows; ++i)
+    for (int j = 0; j < out.cols * out.channels(); ++j)
     {
-      cap.set(cv::CAP_PROP_POS_FRAMES, 0);
-      cap.read(frame);
+      for (std::size_t s = 0; s < samples.size(); ++s)
+        v[s] = samples[s].ptr<uint8_t>(i)[j];
+      std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+      out.ptr<uint8_t>(i)[j] = v[v.size() / 2];
     }
-    cv_bridge::CvImage img(std_msgs::Header(), "bgr8", frame);
-    img.header.stamp = t;
-    img.header.frame_id = "camera_optical";
-    bag.write("/camera/image_raw", t, img.toImageMsg());
-    sensor_msgs::CameraInfo info;
-    info.header = img.header;
-    info.width = static_cast<uint32_t>(frame.cols);
-    info.height = static_cast<uint32_t>(frame.rows);
-    const double f = 500.0, cx = frame.cols / 2.0, cy = frame.rows / 2.0;
-    info.K = { f, 0, cx, 0, f, cy, 0, 0, 1 };
-    info.P = { f, 0, cx, 0, 0, f, cy, 0, 0, 0, 1, 0 };
-    info.R = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
-    info.D = { 0, 0, 0, 0, 0 };
-    info.distortion_model = "plumb_bob";
-    bag.write("/camera/camera_info", t, info);
+  return out;
+}
 
-    // the cloud: the person walks from 10 m to 2 m; the middle third is sparse and noisy
-    const double progress = static_cast<double>(k) / std::max(1, frames - 1);
-    SyntheticScene scene;
-    scene.wall_y = 2.5f;
+void writeImage(rosbag::Bag& bag, const cv::Mat& frame, const ros::Time& t)
+{
+  cv_bridge::CvImage img(std_msgs::Header(), "bgr8", frame);
+  img.header.stamp = t;
+  img.header.frame_id = "camera_optical";
+  bag.write("/camera/image_raw", t, img.toImageMsg());
+  sensor_msgs::CameraInfo info;
+  info.header = img.header;
+  info.width = static_cast<uint32_t>(frame.cols);
+  info.height = static_cast<uint32_t>(frame.rows);
+  const double f = 500.0, cx = frame.cols / 2.0, cy = frame.rows / 2.0;
+  info.K = { f, 0, cx, 0, f, cy, 0, 0, 1 };
+  info.P = { f, 0, cx, 0, 0, f, cy, 0, 0, 0, 1, 0 };
+  info.R = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  info.D = { 0, 0, 0, 0, 0 };
+  info.distortion_model = "plumb_bob";
+  bag.write("/camera/camera_info", t, info);
+}
+
+/// The LiDAR scan at `phase` in [0, 1) of the whole bag.
+sensor_msgs::PointCloud2 lidarScan(double phase, const ros::Time& t, std::mt19937& rng)
+{
+  LidarModel model;
+  model.beams = 32;
+  model.min_elevation_deg = -25.0f;
+  model.max_elevation_deg = 10.0f;
+  model.azimuth_steps = 450;
+  model.min_azimuth_deg = -90.0f;
+  model.max_azimuth_deg = 90.0f;
+  SyntheticScene scene;
+  scene.wall_y = 2.5f;
+  scene.addPole(6.0f, -1.8f);
+  if (phase >= 0.25 && phase < 0.75)
+  {
+    const double progress = (phase - 0.25) / 0.5;  // the person walks from 10 m to 2 m
     scene.addPerson(static_cast<float>(10.0 - 8.0 * progress), 0.3f);
-    scene.addPole(6.0f, -1.8f);
-    LidarModel model = l;
     const bool degraded = progress >= 1.0 / 3.0 && progress < 2.0 / 3.0;
     model.dropout = degraded ? 0.7f : 0.0f;
     model.range_noise = degraded ? 0.05f : 0.01f;
-    const auto pts = scanScene(scene, model, Eigen::Vector3f(0, 0, 1.0f), rng);
-    std_msgs::Header header;
-    header.stamp = t;
-    header.frame_id = "lidar";
-    const sensor_msgs::PointCloud2 cloud = pointsToCloud(header, pts);
-    bag.write("/lidar/points", t, cloud);
+  }
+  const auto pts = scanScene(scene, model, Eigen::Vector3f(0, 0, 1.0f), rng);
+  std_msgs::Header header;
+  header.stamp = t;
+  header.frame_id = "lidar";
+  return pointsToCloud(header, pts);
+}
+
+int run(const Options& o)
+{
+  requireRegularFile(o.video);
+  cv::VideoCapture cap(o.video);
+  if (!cap.isOpened())
+    throw std::runtime_error("cannot read the video '" + o.video + "' (scripts/install-deps installs opencv-doc)");
+  const cv::Mat background = medianBackground(cap);
+  ros::Time::init();
+  rosbag::Bag bag(o.out, rosbag::bagmode::Write);
+  const ros::Time t0(1700000000, 0);
+  bag.write("/tf_static", t0, staticTransforms(t0));
+  std::mt19937 rng(o.seed);
+  const int images = static_cast<int>(std::round(o.seconds * o.camera_rate));
+  const int scans = static_cast<int>(std::round(o.seconds * o.lidar_rate));
+  int k = 0, j = 0;
+  while (k < images || j < scans)
+  {
+    const double ti = k < images ? k / o.camera_rate : 1e300, tl = j < scans ? j / o.lidar_rate : 1e300;
+    if (ti <= tl)
+    {
+      const double phase = ti / o.seconds;
+      cv::Mat frame;
+      if (phase >= 0.25 && phase < 0.75 && !cap.read(frame))
+      {
+        cap.set(cv::CAP_PROP_POS_FRAMES, 0);
+        cap.read(frame);
+      }
+      writeImage(bag, frame.empty() ? background : frame, t0 + ros::Duration(ti));
+      ++k;
+    }
+    else
+    {
+      bag.write("/lidar/points", t0 + ros::Duration(tl), lidarScan(tl / o.seconds, t0 + ros::Duration(tl), rng));
+      ++j;
+    }
   }
   bag.close();
-  std::printf("make_demo_bag: wrote %s: %d frames at %.1f Hz (%.1f s), seed %u\n", out.c_str(), frames, rate, seconds,
-              seed);
+  std::printf("make_demo_bag: wrote %s: %.1f s, %d images at %.1f Hz, %d scans at %.1f Hz, seed %u (nobody, people "
+              "from %.1f s to %.1f s, nobody)\n",
+              o.out.c_str(), o.seconds, images, o.camera_rate, scans, o.lidar_rate, o.seed, 0.25 * o.seconds,
+              0.75 * o.seconds);
   return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  return guardedMain("make_demo_bag", std::cerr, [&]() {
+    bool help = false;
+    const Options o = parse(args, help);
+    if (help)
+    {
+      std::cout << kUsage;
+      return 0;
+    }
+    return run(o);
+  });
 }

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "reliability_fusion/replay.h"
+#include "reliability_fusion/io/replay.h"
 
 int main(int argc, char** argv)
 {

@@ -4,7 +4,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "reliability_fusion/FusedScore.h"
-#include "reliability_fusion/reliability_colour.h"
+#include "reliability_fusion/visualization/reliability_colour.h"
 
 namespace reliability_fusion
 {

@@ -1,0 +1,53 @@
+# The tests, in tiers (included from CMakeLists.txt when CATKIN_ENABLE_TESTING).
+# Tier 1: core gtests in test/unit/<module>/, one file per class, no ROS.
+# Tier 2: interface rostests in test/ros/ with a real master and a real nodelet manager.
+find_package(rostest REQUIRED)
+
+# rf_unit_test(NAME MODULE LIBRARY...): test/unit/MODULE/NAME.cpp linked with the libraries.
+function(rf_unit_test name module)
+  catkin_add_gtest(${name} test/unit/${module}/${name}.cpp)
+  target_link_libraries(${name} ${ARGN} gtest_main)
+  target_compile_options(${name} PRIVATE ${RF_WARNINGS})
+  target_include_directories(${name} PRIVATE test/unit/${module})
+endfunction()
+
+foreach(t test_windowed_statistics test_fusion_parameters test_inverse_variance_fusion test_estimators
+          test_levels test_modality_channel test_fusion_core test_position_fusion)
+  rf_unit_test(${t} fusion reliability_fusion_core)
+endforeach()
+rf_unit_test(test_robot_mode fusion reliability_fusion_simulation)
+rf_unit_test(test_command_line io reliability_fusion_io)
+rf_unit_test(test_replay io reliability_fusion_io)
+target_include_directories(test_replay PRIVATE test/unit/fusion)
+add_dependencies(test_replay replay)
+target_compile_definitions(test_replay PRIVATE
+  REPLAY_EXECUTABLE="$<TARGET_FILE:replay>" TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+rf_unit_test(test_scenario simulation reliability_fusion_simulation)
+rf_unit_test(test_evaluation evaluation reliability_fusion_evaluation)
+rf_unit_test(test_reliability_colour visualization reliability_fusion_visualization)
+foreach(t test_person_detector test_person_tracker test_camera_scorer)
+  rf_unit_test(${t} camera reliability_fusion_camera)
+endforeach()
+foreach(t test_cloud_scorer test_synthetic_scene)
+  rf_unit_test(${t} cloud reliability_fusion_cloud)
+endforeach()
+
+# rf_rostest(NAME LAUNCH LIBRARY...): test/ros/NAME.cpp run by test/ros/LAUNCH.
+function(rf_rostest name launch)
+  add_rostest_gtest(${name} test/ros/${launch} test/ros/${name}.cpp)
+  target_link_libraries(${name} ${ARGN} ${catkin_LIBRARIES})
+  add_dependencies(${name} ${PROJECT_NAME}_generate_messages_cpp reliability_fusion_nodelets)
+  target_compile_options(${name} PRIVATE ${RF_WARNINGS})
+endfunction()
+
+rf_rostest(test_fusion_interfaces fusion_interfaces.test reliability_fusion_core)
+add_dependencies(test_fusion_interfaces fusion_node)
+target_compile_definitions(test_fusion_interfaces PRIVATE FUSION_NODE_EXECUTABLE="$<TARGET_FILE:fusion_node>")
+rf_rostest(test_robot_scenarios robot_scenarios.test reliability_fusion_simulation)
+rf_rostest(test_camera_scorer_interfaces camera_scorer.test reliability_fusion_camera ${OpenCV_LIBS})
+add_dependencies(test_camera_scorer_interfaces camera_scorer_node)
+rf_rostest(test_camera_zero_copy camera_zero_copy.test reliability_fusion_camera_ros reliability_fusion_cloud_ros)
+rf_rostest(test_zero_copy_manager zero_copy_manager.test)
+rf_rostest(test_markers markers.test)
+rf_rostest(test_cloud_scorer_interfaces cloud_scorer.test reliability_fusion_cloud)
+add_dependencies(test_cloud_scorer_interfaces cloud_scorer_node)

@@ -1,0 +1,25 @@
+// Small CSV helpers shared by replay, evaluate and the offline tools. ROS-free.
+#pragma once
+
+#include <cstddef>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace reliability_fusion
+{
+
+/// The text without leading and trailing spaces, tabs and line ends.
+std::string trim(const std::string& s);
+/// The cells of one CSV line, trimmed; a trailing comma (or an empty line) gives an empty last cell.
+std::vector<std::string> splitCsv(const std::string& line);
+/// Parses a whole cell as a double; false when it is empty or anything is left over.
+bool parseDouble(const std::string& text, double& value);
+
+/// Longest line the readers accept (1 MiB).
+constexpr std::size_t kMaxLineLength = 1 << 20;
+/// Reads one line ending in LF, CR LF or a lone CR (the end is not stored). False at the end of the
+/// input. Throws std::runtime_error on a line longer than kMaxLineLength.
+bool readLine(std::istream& in, std::string& line);
+
+}  // namespace reliability_fusion

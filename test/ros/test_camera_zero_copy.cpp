@@ -1,0 +1,87 @@
+// Zero copy: inside one process — what a nodelet manager is — the image the camera scorer holds
+// is the very object the driver published (no serialisation, no copy), and a bgr8 image is
+// scored in place (imageToBgr wraps its buffer: test_camera_scorer).
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+#include <ros/ros.h>
+#include <sensor_msgs/Image.h>
+
+#include "reliability_fusion/ModalityScore.h"
+#include "reliability_fusion/ros/camera_scorer_ros.h"
+#include "reliability_fusion/ros/cloud_scorer_ros.h"
+
+#include <sensor_msgs/point_cloud2_iterator.h>
+
+TEST(CameraZeroCopy, TheScorerReceivesThePublishedObject)
+{
+  ros::NodeHandle nh("zero_copy");
+  ros::NodeHandle pnh("~");
+  reliability_fusion::CameraScorerRos scorer(nh, pnh, "zero_copy_scorer");
+  scorer.initialize();
+  std::atomic<int> scores{ 0 };
+  ros::Subscriber sub = nh.subscribe<reliability_fusion::ModalityScore>(
+      "score", 10, [&](const reliability_fusion::ModalityScore::ConstPtr&) { ++scores; });
+  ros::Publisher pub = nh.advertise<sensor_msgs::Image>("image", 10);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (pub.getNumSubscribers() == 0 && ros::WallTime::now() < deadline)
+    ros::WallDuration(0.05).sleep();
+  ASSERT_GE(pub.getNumSubscribers(), 1u);
+  for (int i = 0; i < 3; ++i)
+  {
+    sensor_msgs::ImagePtr img(new sensor_msgs::Image);
+    img->header.stamp = ros::Time::now();
+    img->encoding = "bgr8";
+    img->width = 320;
+    img->height = 240;
+    img->step = 320 * 3;
+    img->data.assign(img->step * img->height, static_cast<uint8_t>(40 * i));
+    const int before = scores;
+    pub.publish(img);
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(5.0);
+    while (scores == before && ros::WallTime::now() < until)
+      ros::WallDuration(0.01).sleep();
+    ASSERT_GT(scores, before) << "no score for image " << i;
+    EXPECT_EQ(scorer.lastImage().get(), img.get()) << "the scorer got a copy of image " << i;
+    EXPECT_EQ(scorer.lastImage()->data.data(), img->data.data());
+  }
+}
+
+TEST(CloudZeroCopy, TheScorerReceivesThePublishedObject)
+{
+  ros::NodeHandle nh("cloud_zero_copy");
+  ros::NodeHandle pnh("~cloud");
+  pnh.setParam("base_frame", std::string(""));
+  reliability_fusion::CloudScorerRos scorer(nh, pnh, "zero_copy_cloud_scorer");
+  scorer.initialize();
+  std::atomic<int> scores{ 0 };
+  ros::Subscriber sub = nh.subscribe<reliability_fusion::ModalityScore>(
+      "score", 10, [&](const reliability_fusion::ModalityScore::ConstPtr&) { ++scores; });
+  ros::Publisher pub = nh.advertise<sensor_msgs::PointCloud2>("points", 10);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (pub.getNumSubscribers() == 0 && ros::WallTime::now() < deadline)
+    ros::WallDuration(0.05).sleep();
+  ASSERT_GE(pub.getNumSubscribers(), 1u);
+  sensor_msgs::PointCloud2::Ptr cloud(new sensor_msgs::PointCloud2);
+  cloud->header.stamp = ros::Time::now();
+  cloud->header.frame_id = "lidar";
+  sensor_msgs::PointCloud2Modifier m(*cloud);
+  m.setPointCloud2FieldsByString(1, "xyz");
+  m.resize(1000);
+  pub.publish(cloud);
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(5.0);
+  while (scores == 0 && ros::WallTime::now() < until)
+    ros::WallDuration(0.01).sleep();
+  ASSERT_GT(scores, 0);
+  EXPECT_EQ(scorer.lastCloud().get(), cloud.get()) << "the scorer got a copy of the cloud";
+}
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_camera_zero_copy");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}

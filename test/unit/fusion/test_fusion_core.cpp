@@ -1,0 +1,545 @@
+// FusionCore in thesis mode (eqs. 7-12 exactly, frame-synchronous: every score stamped at the step
+// that fuses it) and the rules both modes share: timing, stamps, clock jumps, hygiene, positions.
+// Robot mode: test_robot_mode.cpp.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+
+#include "reliability_fusion/fusion/fusion_core.h"
+
+using namespace reliability_fusion;
+
+namespace
+{
+FusionParameters thesisParameters(std::size_t window = 2)
+{
+  FusionParameters p;  // prior 0.5 / 0.05, eps 1e-6, q 0, theta 0.75
+  p.window = window;
+  return p;
+}
+constexpr double kEps = 1e-6;
+
+/// Feeds a core frame by frame: every score of a frame is stamped at the frame's time, the step
+/// follows at the same time, and the next frame is 0.1 s later.
+class Frames
+{
+public:
+  explicit Frames(FusionCore& core) : core_(core) {}
+  InputStatus add(std::size_t m, double score)
+  {
+    ScoreInput in;
+    in.stamp = t_;
+    in.score = score;
+    return core_.addScore(m, in, t_);
+  }
+  FusionResult step()
+  {
+    const FusionResult r = core_.step(t_);
+    t_ += 0.1;
+    return r;
+  }
+  double time() const { return t_; }
+
+private:
+  FusionCore& core_;
+  double t_ = 100.0;
+};
+}  // namespace
+
+TEST(FusionCore, FirstSampleIsMissingAndGivesThePrior)
+{
+  FusionCore core(thesisParameters(), { "camera", "cloud" });
+  Frames f(core);
+  f.add(0, 0.8);
+  f.add(1, 0.2);
+  const FusionResult r = f.step();
+  EXPECT_EQ(r.step, 1u);
+  EXPECT_EQ(r.num_present, 0u);
+  EXPECT_DOUBLE_EQ(r.fused, 0.5);
+  EXPECT_DOUBLE_EQ(r.prior_weight, 1.0);
+  EXPECT_DOUBLE_EQ(r.prior_variance, 0.0025);
+  EXPECT_DOUBLE_EQ(r.variance, 0.0025);
+  EXPECT_FALSE(r.modalities[0].present);
+  EXPECT_TRUE(r.modalities[0].delivered);
+  EXPECT_DOUBLE_EQ(r.modalities[0].weight, 0.0);
+  // the baselines use the delivered latest scores
+  EXPECT_DOUBLE_EQ(r.average, 0.5);
+  EXPECT_DOUBLE_EQ(r.maximum, 0.8);
+}
+
+TEST(FusionCore, TwoModalitiesByHand)
+{
+  FusionCore core(thesisParameters(), { "camera", "cloud" });
+  Frames f(core);
+  f.add(0, 0.8);
+  f.add(1, 0.2);
+  f.step();
+  f.add(0, 0.9);
+  f.add(1, 0.4);
+  const FusionResult r = f.step();
+  // camera {0.8, 0.9}: mean 0.85, variance 0.005 + eps; cloud {0.2, 0.4}: mean 0.3, variance 0.02 + eps
+  const double pc = 1.0 / (0.005 + kEps);
+  const double pl = 1.0 / (0.02 + kEps);
+  const double pp = 1.0 / 0.0025;
+  const double d = pc + pl + pp;
+  EXPECT_EQ(r.num_present, 2u);
+  EXPECT_NEAR(r.modalities[0].mean, 0.85, 1e-15);
+  EXPECT_NEAR(r.modalities[0].variance, 0.005 + kEps, 1e-15);
+  EXPECT_NEAR(r.modalities[1].mean, 0.3, 1e-15);
+  EXPECT_NEAR(r.modalities[1].variance, 0.02 + kEps, 1e-15);
+  EXPECT_NEAR(r.fused, (0.85 * pc + 0.3 * pl + 0.5 * pp) / d, 1e-12);
+  EXPECT_NEAR(r.variance, 1.0 / d, 1e-15);
+  EXPECT_NEAR(r.modalities[0].weight, pc / d, 1e-12);
+  EXPECT_NEAR(r.modalities[1].weight, pl / d, 1e-12);
+  EXPECT_NEAR(r.prior_weight, pp / d, 1e-12);
+  EXPECT_DOUBLE_EQ(r.prior_mean, 0.5);
+  EXPECT_DOUBLE_EQ(r.average, 0.65);
+  EXPECT_DOUBLE_EQ(r.maximum, 0.9);
+  // prior update, eqs. 10-11
+  EXPECT_NEAR(core.estimate().mean, r.fused, 1e-15);
+  EXPECT_NEAR(core.estimate().variance, 1.0 / d, 1e-15);
+}
+
+TEST(FusionCore, OneModalityMissingFollowsTheOther)
+{
+  FusionCore core(thesisParameters(), { "camera", "cloud" });
+  Frames f(core);
+  f.add(0, 0.8);
+  f.add(1, 0.2);
+  f.step();
+  f.add(0, 0.9);
+  f.add(1, 0.4);
+  const FusionResult r1 = f.step();
+  f.add(1, 0.4);  // camera missing; cloud window {0.4, 0.4}: variance = eps
+  const FusionResult r2 = f.step();
+  EXPECT_FALSE(r2.modalities[0].present);
+  EXPECT_FALSE(r2.modalities[0].delivered);
+  EXPECT_TRUE(r2.modalities[1].present);
+  EXPECT_DOUBLE_EQ(r2.modalities[1].variance, kEps);
+  const double pp = 1.0 / r1.variance;
+  const double pl = 1.0 / kEps;
+  EXPECT_NEAR(r2.prior_mean, r1.fused, 1e-15);
+  EXPECT_NEAR(r2.fused, (0.4 * pl + r1.fused * pp) / (pl + pp), 1e-12);
+  EXPECT_DOUBLE_EQ(r2.average, 0.4);
+  EXPECT_DOUBLE_EQ(r2.maximum, 0.4);
+  EXPECT_DOUBLE_EQ(r2.modalities[0].weight, 0.0);
+}
+
+TEST(FusionCore, BothMissingKeepsThePrior)
+{
+  FusionCore core(thesisParameters(), { "camera", "cloud" });
+  Frames f(core);
+  for (double s : { 0.9, 0.7 })
+  {
+    f.add(0, s);
+    f.add(1, s);
+    f.step();
+  }
+  const double mean = core.estimate().mean;
+  const double var = core.estimate().variance;
+  const FusionResult r = f.step();
+  EXPECT_EQ(r.num_present, 0u);
+  EXPECT_DOUBLE_EQ(r.fused, mean);
+  EXPECT_DOUBLE_EQ(r.prior_variance, var);
+  EXPECT_DOUBLE_EQ(r.variance, var);
+  EXPECT_DOUBLE_EQ(r.prior_weight, 1.0);
+  EXPECT_TRUE(std::isnan(r.average));
+  EXPECT_TRUE(std::isnan(r.maximum));
+}
+
+TEST(FusionCore, EqualVariancesGiveEqualWeights)
+{
+  FusionCore core(thesisParameters(3), { "a", "b" });
+  Frames f(core);
+  const double a[] = { 0.2, 0.4, 0.6 };
+  const double b[] = { 0.5, 0.7, 0.9 };  // same spread, shifted
+  FusionResult r;
+  for (int i = 0; i < 3; ++i)
+  {
+    f.add(0, a[i]);
+    f.add(1, b[i]);
+    r = f.step();
+  }
+  EXPECT_NEAR(r.modalities[0].variance, r.modalities[1].variance, 1e-15);
+  EXPECT_NEAR(r.modalities[0].weight, r.modalities[1].weight, 1e-15);
+  EXPECT_NEAR(r.modalities[0].variance, 0.04 + kEps, 1e-15);
+}
+
+TEST(FusionCore, DecisionAndLevels)
+{
+  FusionParameters p = thesisParameters();
+  p.prior_mean = 0.75;  // the prior alone sits on the threshold: I >= theta
+  FusionCore core(p, { "camera" });
+  Frames f(core);
+  FusionResult r = f.step();
+  EXPECT_TRUE(r.detected);
+  EXPECT_EQ(r.level, Level::Brake);
+  p.prior_mean = 0.7499;
+  core.setParameters(p);
+  r = f.step();
+  EXPECT_FALSE(r.detected);
+  p.prior_mean = 0.1;
+  core.setParameters(p);
+  r = f.step();
+  EXPECT_EQ(r.level, Level::Clear);
+}
+
+TEST(FusionCore, NamesAreValidated)
+{
+  EXPECT_THROW(FusionCore(thesisParameters(), {}), std::invalid_argument);
+  EXPECT_THROW(FusionCore(thesisParameters(), { "camera", "" }), std::invalid_argument);
+  try
+  {
+    FusionCore core(thesisParameters(), { "camera", "camera" });
+    FAIL();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("modalities"), std::string::npos);
+  }
+  FusionCore eight(thesisParameters(), { "a", "b", "c", "d", "e", "f", "g", "h" });
+  EXPECT_EQ(eight.size(), 8u);
+  EXPECT_EQ(eight.indexOf("e"), 4u);
+  EXPECT_EQ(eight.indexOf("zz"), 8u);
+}
+
+TEST(FusionCore, BadParametersAreRejectedAtConstruction)
+{
+  FusionParameters p;
+  p.window = 1;
+  try
+  {
+    FusionCore core(p, { "camera" });
+    FAIL();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("window"), std::string::npos);
+  }
+  p = FusionParameters();
+  p.prior_std = 0.0;
+  EXPECT_THROW(FusionCore(p, { "camera" }), std::invalid_argument);
+}
+
+TEST(FusionCore, ProcessNoiseIsAddedBeforeEachStep)
+{
+  FusionParameters p = thesisParameters();
+  p.process_noise = 0.001;
+  FusionCore core(p, { "camera" });
+  Frames f(core);
+  FusionResult r = f.step();  // nothing present: the prior random-walks
+  EXPECT_NEAR(r.prior_variance, 0.0025 + 0.001, 1e-15);
+  EXPECT_NEAR(r.variance, 0.0035, 1e-15);
+  r = f.step();
+  EXPECT_NEAR(r.prior_variance, 0.0045, 1e-15);
+  f.add(0, 0.6);
+  f.add(0, 0.8);  // mean 0.7, variance 0.02 + eps
+  r = f.step();
+  const double pp = 1.0 / 0.0055;
+  const double pc = 1.0 / (0.02 + kEps);
+  EXPECT_NEAR(r.prior_variance, 0.0055, 1e-15);
+  EXPECT_NEAR(r.fused, (0.7 * pc + 0.5 * pp) / (pc + pp), 1e-12);
+  EXPECT_NEAR(r.variance, 1.0 / (pc + pp), 1e-15);
+}
+
+TEST(FusionCore, PropertiesOnRandomSequences)
+{
+  for (double q : { 0.0, 1e-4 })
+  {
+    FusionParameters p = thesisParameters(5);
+    p.process_noise = q;
+    FusionCore core(p, { "a", "b", "c" });
+    Frames f(core);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    double previous_prior_variance = core.estimate().variance;
+    for (int t = 0; t < 5000; ++t)
+    {
+      for (std::size_t m = 0; m < 3; ++m)
+      {
+        if (u(rng) < 0.7)
+          f.add(m, m == 2 ? u(rng) : std::clamp(0.5 + 0.3 * m + 0.05 * (u(rng) - 0.5), 0.0, 1.0));
+      }
+      const double prior_mean = core.estimate().mean;
+      const FusionResult r = f.step();
+      double sum = r.prior_weight;
+      double lo = prior_mean, hi = prior_mean;
+      for (const auto& mr : r.modalities)
+      {
+        sum += mr.weight;
+        if (mr.present)
+        {
+          lo = std::min(lo, mr.mean);
+          hi = std::max(hi, mr.mean);
+        }
+      }
+      ASSERT_NEAR(sum, 1.0, 1e-12) << "t " << t;
+      ASSERT_GE(r.fused, lo - 1e-12);
+      ASSERT_LE(r.fused, hi + 1e-12);
+      if (q == 0.0)
+      {
+        ASSERT_LE(r.variance, previous_prior_variance * (1 + 1e-12)) << "prior variance grew at t " << t;
+      }
+      else
+      {
+        ASSERT_GT(r.variance, 0.0);
+      }
+      previous_prior_variance = r.variance;
+    }
+    if (q > 0.0)
+    {
+      // Bounded below by a positive value: with precisions P of the present modalities, the prior
+      // variance v settles where v = 1 / (P + 1 / (v + q)), i.e. v >= v* of the largest P the
+      // windows can give (every window variance >= epsilon, so P <= 3 / epsilon).
+      const double P = 3.0 / 1e-6;
+      const double v_star = (-q + std::sqrt(q * q + 4.0 * q / P)) / 2.0;  // root of v^2 + q v - q / P
+      EXPECT_GE(core.estimate().variance, v_star * (1 - 1e-9));
+      EXPECT_GT(v_star, 0.0);
+    }
+  }
+}
+
+TEST(FusionCore, ResetRestartsWindowsAndPrior)
+{
+  FusionCore core(thesisParameters(), { "camera" });
+  Frames f(core);
+  f.add(0, 0.9);
+  f.add(0, 0.95);
+  f.step();
+  ASSERT_NE(core.estimate().mean, 0.5);
+  core.reset();
+  EXPECT_DOUBLE_EQ(core.estimate().mean, 0.5);
+  EXPECT_DOUBLE_EQ(core.estimate().variance, 0.0025);
+  EXPECT_EQ(core.window(0).fill(), 0u);
+  EXPECT_EQ(core.stepCount(), 0u);
+  EXPECT_EQ(f.step().step, 1u);
+}
+
+TEST(FusionCore, SetParametersResizesWindowsAndRestartsThePrior)
+{
+  FusionCore core(thesisParameters(5), { "camera" });
+  Frames f(core);
+  for (double s : { 0.1, 0.2, 0.3, 0.4 })
+    f.add(0, s);
+  f.step();
+  const double prior_mean = core.estimate().mean;
+  FusionParameters p = core.parameters();
+  p.window = 2;
+  p.threshold = 0.5;
+  core.setParameters(p);
+  EXPECT_EQ(core.window(0).samples(), (std::vector<double>{ 0.3, 0.4 }));
+  EXPECT_DOUBLE_EQ(core.estimate().mean, prior_mean);  // prior untouched
+  p.prior_mean = 0.2;
+  core.setParameters(p);
+  EXPECT_DOUBLE_EQ(core.estimate().mean, 0.2);
+  EXPECT_DOUBLE_EQ(core.estimate().variance, 0.0025);
+  p.window = 0;  // refused: nothing changes
+  EXPECT_THROW(core.setParameters(p), std::invalid_argument);
+  EXPECT_EQ(core.parameters().window, 2u);
+  EXPECT_DOUBLE_EQ(core.parameters().threshold, 0.5);
+}
+
+TEST(FusionCore, NotDetectedIsMissingInThesisModeAndZeroOnRequest)
+{
+  for (NoDetection policy : { NoDetection::Auto, NoDetection::Missing, NoDetection::Zero })
+  {
+    FusionParameters p = thesisParameters();
+    p.no_detection = policy;
+    FusionCore core(p, { "camera" });
+    ScoreInput nobody;
+    nobody.detected = false;
+    nobody.score = 0.9;  // ignored
+    FusionResult r;
+    for (double t : { 1.0, 1.1 })
+    {
+      nobody.stamp = t;
+      EXPECT_EQ(core.addScore(0, nobody, t), InputStatus::NotDetected);
+      r = core.step(t);
+    }
+    EXPECT_EQ(core.channel(0).counters().not_detected, 2u);
+    EXPECT_FALSE(r.modalities[0].stale) << "a not-detected message keeps the modality fresh";
+    if (policy == NoDetection::Zero)
+    {
+      EXPECT_TRUE(r.modalities[0].present);
+      EXPECT_DOUBLE_EQ(r.modalities[0].mean, 0.0);
+      EXPECT_DOUBLE_EQ(r.modalities[0].variance, kEps);
+      EXPECT_LT(r.fused, 0.01);
+    }
+    else
+    {
+      EXPECT_FALSE(r.modalities[0].present);
+      EXPECT_EQ(r.modalities[0].window_fill, 0u);
+      EXPECT_DOUBLE_EQ(r.fused, 0.5);  // the prior alone
+    }
+  }
+}
+
+TEST(FusionCore, ScoreHygieneIsCountedPerModality)
+{
+  FusionCore core(thesisParameters(), { "camera" });
+  ScoreInput in;
+  in.stamp = 5.0;
+  for (double bad : { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                      -std::numeric_limits<double>::infinity() })
+  {
+    in.score = bad;
+    EXPECT_EQ(core.addScore(0, in, 5.0), InputStatus::RejectedNonFinite);
+  }
+  in.score = 7.5;
+  EXPECT_EQ(core.addScore(0, in, 5.0), InputStatus::Clamped);
+  in.score = -0.2;
+  EXPECT_EQ(core.addScore(0, in, 5.0), InputStatus::Clamped);
+  in.score = 0.5;
+  EXPECT_EQ(core.addScore(0, in, 5.0), InputStatus::Accepted);
+  EXPECT_EQ(core.addScore(3, in, 5.0), InputStatus::UnknownModality);
+  const FusionResult r = core.step(5.0);
+  const ModalityCounters& c = core.channel(0).counters();
+  EXPECT_EQ(c.rejected_nonfinite, 3u);
+  EXPECT_EQ(c.clamped, 2u);
+  EXPECT_EQ(c.accepted, 3u);
+  EXPECT_EQ(core.window(0).samples(), (std::vector<double>{ 0.0, 0.5 }));  // window 2: 1.0 left
+  EXPECT_EQ(r.modalities[0].new_samples, 3u);
+}
+
+TEST(FusionCore, AModalityIsStaleAfterTheTimeoutAndMissingInThesisMode)
+{
+  FusionParameters p = thesisParameters();
+  p.timeout = 0.5;
+  FusionCore core(p, { "camera", "cloud" });
+  ScoreInput in;
+  for (double t : { 10.0, 10.1 })
+  {
+    in.stamp = t;
+    in.score = 0.8;
+    core.addScore(0, in, t);
+    core.addScore(1, in, t);
+    core.step(t);
+  }
+  in.stamp = 10.2;
+  core.addScore(1, in, 10.2);
+  FusionResult r = core.step(10.2);
+  EXPECT_FALSE(r.modalities[0].stale);  // 0.1 s old, but no new score: missing in thesis mode
+  EXPECT_FALSE(r.modalities[0].present);
+  EXPECT_NEAR(r.modalities[0].age, 0.1, 1e-9);
+  // a score that arrives late (stamped 0.7 s ago) is stale at once
+  in.stamp = 10.3;
+  core.addScore(0, in, 11.0);
+  in.stamp = 11.0;
+  core.addScore(1, in, 11.0);
+  r = core.step(11.0);
+  EXPECT_TRUE(r.modalities[0].stale);
+  EXPECT_FALSE(r.modalities[0].present);
+  EXPECT_EQ(r.modalities[0].new_samples, 1u);  // it still entered the window
+  EXPECT_TRUE(r.modalities[1].present);
+  EXPECT_FALSE(r.blind);
+  r = core.step(12.0);
+  EXPECT_TRUE(r.blind);
+}
+
+TEST(FusionCore, OneOldScoreIsDroppedAndResetsNothing)
+{
+  FusionCore core(thesisParameters(5), { "camera", "cloud" });
+  ScoreInput in;
+  in.score = 0.8;
+  for (double t : { 50.0, 50.1, 50.2 })
+  {
+    in.stamp = t;
+    core.addScore(0, in, t);
+    core.addScore(1, in, t);
+    core.step(t);
+  }
+  const Estimate before = core.estimate();
+  in.stamp = 3.0;  // 47 s older than its previous one: a stray publisher, not a clock jump
+  EXPECT_EQ(core.addScore(0, in, 50.3), InputStatus::RejectedOutOfOrder);
+  in.stamp = 50.15;  // slightly out of order
+  EXPECT_EQ(core.addScore(1, in, 50.3), InputStatus::RejectedOutOfOrder);
+  const FusionResult r = core.step(50.3);
+  EXPECT_EQ(core.timeJumps(), 0u);
+  EXPECT_EQ(r.step, 4u);
+  EXPECT_EQ(core.window(0).fill(), 3u);
+  EXPECT_DOUBLE_EQ(r.prior_mean, before.mean);
+  EXPECT_EQ(core.channel(0).counters().out_of_order, 1u);
+  EXPECT_EQ(core.channel(1).counters().out_of_order, 1u);
+}
+
+TEST(FusionCore, StampsTooFarInTheFutureAreRejected)
+{
+  FusionParameters p = thesisParameters();
+  p.timeout = 0.5;  // tolerance max(timeout, 1 s) = 1 s
+  FusionCore core(p, { "camera" });
+  ScoreInput in;
+  in.score = 0.5;
+  in.stamp = 20.9;
+  EXPECT_EQ(core.addScore(0, in, 20.0), InputStatus::Accepted);
+  in.stamp = 21.2;
+  EXPECT_EQ(core.addScore(0, in, 20.0), InputStatus::RejectedFuture);
+  in.stamp = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(core.addScore(0, in, 20.0), InputStatus::RejectedFuture);
+  in.stamp = 4294967295.0;
+  EXPECT_EQ(core.addScore(0, in, 20.0), InputStatus::RejectedFuture);
+  EXPECT_EQ(core.channel(0).counters().rejected_future, 3u);
+}
+
+TEST(FusionCore, TheClockGoingBackwardsResetsEverythingOnce)
+{
+  FusionCore core(thesisParameters(), { "camera" });
+  ScoreInput in;
+  in.score = 0.9;
+  for (double t : { 100.0, 100.1 })
+  {
+    in.stamp = t;
+    core.addScore(0, in, t);
+    core.step(t);
+  }
+  ASSERT_NE(core.estimate().mean, 0.5);
+  in.stamp = 5.0;
+  core.addScore(0, in, 5.0);  // the score arrives first: it sees the jump
+  EXPECT_EQ(core.timeJumps(), 1u);
+  const FusionResult r = core.step(5.0);
+  EXPECT_TRUE(r.time_jump);
+  EXPECT_EQ(r.step, 1u);
+  EXPECT_EQ(r.modalities[0].window_fill, 1u);
+  EXPECT_DOUBLE_EQ(r.prior_mean, 0.5);
+  EXPECT_DOUBLE_EQ(r.prior_variance, 0.0025);
+  EXPECT_FALSE(core.step(5.1).time_jump);
+  EXPECT_EQ(core.timeJumps(), 1u);
+}
+
+TEST(FusionCore, PositionsAreFusedByWeight)
+{
+  FusionCore core(thesisParameters(), { "camera", "cloud" });
+  ScoreInput cam, cld;
+  cam.has_position = cld.has_position = true;
+  cam.position = Eigen::Vector3d(1.0, 0.0, 1.0);
+  cld.position = Eigen::Vector3d(2.0, 1.0, 0.0);
+  FusionResult r;
+  const double camera[] = { 0.80, 0.81, 0.82 }, cloud[] = { 0.7, 0.6, 0.7 };
+  for (int k = 0; k < 3; ++k)
+  {
+    cam.stamp = cld.stamp = 1.0 + 0.1 * k;
+    cam.score = camera[k];
+    cld.score = cloud[k];
+    core.addScore(0, cam, cam.stamp);
+    core.addScore(1, cld, cld.stamp);
+    r = core.step(cam.stamp);
+  }
+  ASSERT_TRUE(r.has_position);
+  const double wc = r.modalities[0].weight, wl = r.modalities[1].weight;
+  EXPECT_NEAR(r.position.x(), (wc * 1.0 + wl * 2.0) / (wc + wl), 1e-12);
+  EXPECT_NEAR(r.position.y(), wl / (wc + wl), 1e-12);
+  // a non-finite position is counted and dropped; the score is kept
+  cld.stamp = 1.3;
+  cld.position.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(core.addScore(1, cld, 1.3), InputStatus::Accepted);
+  EXPECT_EQ(core.channel(1).counters().bad_positions, 1u);
+  cam.stamp = 1.3;
+  core.addScore(0, cam, 1.3);
+  r = core.step(1.3);
+  EXPECT_FALSE(r.modalities[1].has_position);
+  ASSERT_TRUE(r.has_position);
+  EXPECT_DOUBLE_EQ(r.position.x(), 1.0);
+}
