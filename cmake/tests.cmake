@@ -41,6 +41,7 @@ function(rf_rostest name launch)
 endfunction()
 
 rf_rostest(test_fusion_interfaces fusion_interfaces.test reliability_fusion_core)
+add_dependencies(test_fusion_interfaces ${PROJECT_NAME}_gencfg)
 add_dependencies(test_fusion_interfaces fusion_node)
 target_compile_definitions(test_fusion_interfaces PRIVATE FUSION_NODE_EXECUTABLE="$<TARGET_FILE:fusion_node>")
 rf_rostest(test_robot_scenarios robot_scenarios.test reliability_fusion_simulation)

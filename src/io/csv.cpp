@@ -77,4 +77,20 @@ bool readLine(std::istream& in, std::string& line)
   return true;
 }
 
+bool readCsvRow(std::istream& in, std::size_t& line_number, std::vector<std::string>& cells)
+{
+  std::string line;
+  while (readLine(in, line))
+  {
+    ++line_number;
+    const std::string t = trim(line);
+    if (!t.empty() && t[0] != '#')
+    {
+      cells = splitCsv(t);
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace reliability_fusion

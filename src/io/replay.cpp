@@ -112,16 +112,9 @@ std::string lineError(std::size_t line, const std::string& what)
 /// The modality names of the header line (validated).
 std::vector<std::string> readHeader(std::istream& in, std::size_t& line_number)
 {
-  std::string line;
-  while (readLine(in, line))
+  std::vector<std::string> header;
+  if (readCsvRow(in, line_number, header))
   {
-    ++line_number;
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#')
-    {
-      continue;
-    }
-    const std::vector<std::string> header = splitCsv(t);
     if (header[0] != "stamp")
     {
       throw std::runtime_error(lineError(line_number, "header must start with 'stamp', found '" + header[0] + "'"));
@@ -235,16 +228,9 @@ ReplaySummary runReplay(std::istream& in, std::ostream& out, const FusionParamet
   }
   out << (parameters.mode == FusionMode::Robot ? ",level,upper_bound\n" : "\n");
 
-  std::string line;
-  while (readLine(in, line))
+  std::vector<std::string> cells;
+  while (readCsvRow(in, line_number, cells))
   {
-    ++line_number;
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#')
-    {
-      continue;
-    }
-    const std::vector<std::string> cells = splitCsv(t);
     if (cells.size() != names.size() + 1)
     {
       throw std::runtime_error(lineError(line_number, "expected " + std::to_string(names.size() + 1) +

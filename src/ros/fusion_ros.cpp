@@ -78,21 +78,39 @@ void readFusionParameters(const ros::NodeHandle& pnh, FusionParameters& f)
     throw std::invalid_argument(privateParameterError(e.what()));
   }
 }
-void fillConfig(FusionConfig& config, const FusionParameters& c)
+/// The numeric fields dynamic_reconfigure and FusionParameters share, in both directions:
+/// `f(config_field, parameter_field)`.
+template <class Config, class Parameters, class F>
+void forEachNumber(Config& config, Parameters& p, F f)
 {
-  config.mode = toString(c.mode);
-  config.blind_level = toString(c.blind_level);
-  config.threshold = c.threshold;
-  config.slow_threshold = c.slow_threshold;
-  config.brake_threshold = c.brake_threshold;
-  config.window = static_cast<int>(c.window);
-  config.process_noise = c.process_noise;
-  config.process_noise_rate = c.process_noise_rate;
-  config.variance_floor = c.variance_floor;
-  config.clear_confidence = c.clear_confidence;
-  config.timeout = c.timeout;
-  config.prior_mean = c.prior_mean;
-  config.prior_std = c.prior_std;
+  f(config.threshold, p.threshold);
+  f(config.slow_threshold, p.slow_threshold);
+  f(config.brake_threshold, p.brake_threshold);
+  f(config.process_noise, p.process_noise);
+  f(config.process_noise_rate, p.process_noise_rate);
+  f(config.variance_floor, p.variance_floor);
+  f(config.clear_confidence, p.clear_confidence);
+  f(config.timeout, p.timeout);
+  f(config.prior_mean, p.prior_mean);
+  f(config.prior_std, p.prior_std);
+}
+
+void fillConfig(FusionConfig& config, FusionParameters p)
+{
+  config.mode = toString(p.mode);
+  config.blind_level = toString(p.blind_level);
+  config.window = static_cast<int>(p.window);
+  forEachNumber(config, p, [](double& c, double& v) { c = v; });
+}
+
+/// The parameters a reconfigure request asks for; false when a name (mode, blind level) is unknown.
+bool applyConfig(FusionConfig config, FusionParameters& p)
+{
+  if (!parseFusionMode(config.mode, p.mode) || !parseBlindLevel(config.blind_level, p.blind_level))
+    return false;
+  p.window = static_cast<std::size_t>(std::max(config.window, 0));
+  forEachNumber(config, p, [](double& c, double& v) { v = c; });
+  return true;
 }
 }  // namespace
 
@@ -296,32 +314,17 @@ void FusionRos::reconfigureCallback(FusionConfig& config, uint32_t)
 {
   std::lock_guard<std::recursive_mutex> lock(mutex_);
   FusionParameters p = parameters_.fusion;
-  FusionMode mode = p.mode;
-  Level blind = p.blind_level;
-  if (!parseFusionMode(config.mode, mode) || !parseBlindLevel(config.blind_level, blind))
+  if (!applyConfig(config, p))
   {
     ROS_ERROR("%s: dynamic_reconfigure change refused: mode must be 'robot' or 'thesis', blind_level 'slow' or "
               "'brake'", name_.c_str());
   }
   else
   {
-    p.mode = mode;
-    p.blind_level = blind;
-    p.threshold = config.threshold;
-    p.slow_threshold = config.slow_threshold;
-    p.brake_threshold = config.brake_threshold;
-    p.window = static_cast<std::size_t>(config.window);
-    p.process_noise = config.process_noise;
-    p.process_noise_rate = config.process_noise_rate;
-    p.variance_floor = config.variance_floor;
-    p.clear_confidence = config.clear_confidence;
-    p.timeout = config.timeout;
-    p.prior_mean = config.prior_mean;
-    p.prior_std = config.prior_std;
     try
     {
       core_->setParameters(p);
-      if (core_->parameters().mode != parameters_.fusion.mode)
+      if (p.mode != parameters_.fusion.mode)
         ROS_INFO("%s: reconfigured to %s mode (estimate restarted)", name_.c_str(), toString(p.mode).c_str());
       parameters_.fusion = p;
     }

@@ -15,12 +15,14 @@
 #include <vector>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <dynamic_reconfigure/client.h>
 #include <nodelet/NodeletLoad.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <rosgraph_msgs/Log.h>
 
 #include "reliability_fusion/FusedScore.h"
+#include "reliability_fusion/FusionConfig.h"
 #include "reliability_fusion/ModalityScore.h"
 #include "reliability_fusion/fusion/fusion_core.h"
 
@@ -642,6 +644,37 @@ TEST(FusionInterfaces, BadParametersRefuseToLoad)
   }
   // and the nodelet and node that loaded with good parameters are still publishing
   ASSERT_TRUE(h->step());
+}
+
+// 8. dynamic_reconfigure: the mode and the robot parameters change at run time on both instances;
+// a combination that fails validation is refused and the values in effect are put back.
+TEST(FusionInterfaces, DynamicReconfigureSwitchesModeAndRefusesBadValues)
+{
+  for (int i = 0; i < 2; ++i)
+  {
+    SCOPED_TRACE(kInstances[i]);
+    const std::string name = std::string("/") + kInstances[i] + (i == 0 ? "/fusion_nodelet" : "/fusion_node");
+    dynamic_reconfigure::Client<reliability_fusion::FusionConfig> client(name);
+    reliability_fusion::FusionConfig config;
+    ASSERT_TRUE(client.getCurrentConfiguration(config, ros::Duration(10.0)));
+    EXPECT_EQ(config.mode, "thesis");
+    EXPECT_EQ(config.window, 5) << "the server starts from the parameters in effect, not the .cfg defaults";
+    config.mode = "robot";
+    config.process_noise_rate = 4.0;
+    ASSERT_TRUE(client.setConfiguration(config));
+    reliability_fusion::FusionConfig refused = config;
+    refused.slow_threshold = 0.8;
+    refused.brake_threshold = 0.5;
+    ASSERT_TRUE(client.setConfiguration(refused));  // the call succeeds; the values are put back
+    EXPECT_DOUBLE_EQ(refused.slow_threshold, 0.3);
+    EXPECT_DOUBLE_EQ(refused.brake_threshold, 0.7);
+    EXPECT_DOUBLE_EQ(refused.process_noise_rate, 4.0);
+  }
+  h->sendCamera(0.9);
+  h->sendCloud(0.9);
+  ASSERT_TRUE(h->step());
+  for (int i = 0; i < 2; ++i)
+    EXPECT_EQ(h->last(i)->mode, "robot") << kInstances[i];
 }
 
 int main(int argc, char** argv)

@@ -21,5 +21,8 @@ constexpr std::size_t kMaxLineLength = 1 << 20;
 /// Reads one line ending in LF, CR LF or a lone CR (the end is not stored). False at the end of the
 /// input. Throws std::runtime_error on a line longer than kMaxLineLength.
 bool readLine(std::istream& in, std::string& line);
+/// Reads the next row that is neither blank nor a comment (first non-blank character '#') and splits
+/// it (splitCsv); `line_number` counts every line read. False at the end of the input.
+bool readCsvRow(std::istream& in, std::size_t& line_number, std::vector<std::string>& cells);
 
 }  // namespace reliability_fusion

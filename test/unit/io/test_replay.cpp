@@ -157,6 +157,71 @@ TEST(Replay, HandComputedTwoModalities)
   EXPECT_NE(r.err.find("4 rows"), std::string::npos) << r.err;
 }
 
+TEST(Replay, RobotModeByHand)
+{
+  // camera 0.8 at 0 s and 0.9 at 0.05 s; the cloud sees nobody at 0 s ('-') and says nothing at 0.05 s
+  const ReplayRun r = replay("--mode robot '" + data("robot.csv") + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = parseCsv(r.out);
+  ASSERT_EQ(rows.size(), 3u);
+  ASSERT_EQ(rows[0].size(), 14u);
+  EXPECT_EQ(rows[0][12], "level");
+  EXPECT_EQ(rows[0][13], "upper_bound");
+  // t = 0: camera first (one sample: R = 1/12), then the cloud's 0 (one sample: R = 1/12), same time
+  const double r0 = 1.0 / 12.0;
+  double mu = 0.5, p = 0.25, k = p / (p + r0);
+  mu += k * (0.8 - mu);
+  p *= 1 - k;
+  k = p / (p + r0);
+  mu += k * (0.0 - mu);
+  p *= 1 - k;
+  expectCell(rows[1][1], mu, 1e-12, "fused 0");
+  expectCell(rows[1][2], 0.25, 1e-15, "the estimate entering step 0");
+  const double d0 = 1.0 / 0.25 + 2.0 / r0;
+  expectCell(rows[1][6], (1.0 / r0) / d0, 1e-12, "weight_camera 0");
+  expectCell(rows[1][9], (1.0 / r0) / d0, 1e-12, "weight_cloud 0");
+  expectCell(rows[1][13], mu + 2.0 * std::sqrt(1.0 / d0), 1e-12, "upper_bound 0");
+  EXPECT_EQ(rows[1][12], "1") << "SLOW: the scorers disagree";
+  // t = 0.05: predict 2 * 0.05, then the camera's 0.9 with its window {0.8, 0.9}
+  const double prior = p + 0.1;
+  const double r1 = 0.005 + 1e-6;
+  k = prior / (prior + r1);
+  mu += k * (0.9 - mu);
+  expectCell(rows[2][1], mu, 1e-12, "fused 1");
+  expectCell(rows[2][2], prior, 1e-12, "prior 1");
+  expectCell(rows[2][8], r1, 1e-15, "variance_camera 1");
+  EXPECT_EQ(rows[2][12], mu >= 0.7 ? "2" : "1");
+  EXPECT_NE(r.err.find("not detected: camera 0, cloud 1"), std::string::npos) << r.err;
+}
+
+TEST(Replay, StampsAreValidatedAndABackwardsStampResets)
+{
+  const std::string bad = tempPath("bad_stamp.csv");
+  std::ofstream(bad) << "stamp,camera\n0.0,0.5\nnoon,0.6\n";
+  ReplayRun r = replay("'" + bad + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("line 3: stamp 'noon' is not a finite number"), std::string::npos) << r.err;
+  std::ofstream(bad) << "stamp,camera\n5.0,0.5\n5.1,0.6\n1.0,0.7\n1.1,0.7\n";
+  r = replay("'" + bad + "'");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("stamps went backwards 1 time(s)"), std::string::npos) << r.err;
+  const auto rows = parseCsv(r.out);
+  ASSERT_EQ(rows.size(), 5u);
+  expectCell(rows[3][2], 0.0025, 1e-15, "the prior restarts at the jump");
+  std::ofstream(bad) << "stamp,camera\r0.0,0.5\r0.1,0.6\r";
+  r = replay("'" + bad + "'");
+  EXPECT_EQ(r.status, 0) << "CR-only line ends: " << r.err;
+  EXPECT_NE(r.err.find("2 rows"), std::string::npos) << r.err;
+  std::ofstream(bad) << std::string("stamp,cam\0era\n0.0,0.5\n", 24);
+  r = replay("'" + bad + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("column 2: a modality name must be non-empty printable text"), std::string::npos) << r.err;
+  r = replay("/tmp");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
+  std::remove(bad.c_str());
+}
+
 TEST(Replay, NumbersHaveAtLeastTwelveSignificantDigits)
 {
   const ReplayRun r = replay("--window 2 '" + data("hand.csv") + "'");
