@@ -154,14 +154,14 @@ void FusionCore::stepThesis(double now, FusionResult& result)
   for (std::size_t m = 0; m < channels_.size(); ++m)
   {
     ModalityChannel& c = channels_[m];
-    const std::vector<PendingScore> pending = c.takePending();
-    for (const PendingScore& p : pending)
+    for (const PendingScore& p : c.pending())
     {
       c.window().add(p.score);
     }
     ModalityResult& r = result.modalities[m];
-    r.new_samples = pending.size();
-    r.delivered = c.fresh(now, parameters_.timeout) && !pending.empty() && c.window().fill() > 0;
+    r.new_samples = c.pendingCount();
+    c.clearPending();
+    r.delivered = c.fresh(now, parameters_.timeout) && r.new_samples > 0 && c.window().fill() > 0;
     if (r.delivered && c.window().ready())
     {
       r.present = true;
@@ -202,15 +202,17 @@ void FusionCore::stepRobot(double now, FusionResult& result)
   const FusionParameters& p = parameters_;
   const double max_variance = std::max(kMaxRobotVariance, initialEstimate().variance);
   const Estimate prior = robot_.at(now, p.process_noise_rate, max_variance);
-  std::vector<std::tuple<double, std::size_t, double>> queued;  // stamp, modality, score
+  std::vector<std::tuple<double, std::size_t, double>>& queued = queued_;  // stamp, modality, score
+  queued.clear();
   for (std::size_t m = 0; m < channels_.size(); ++m)
   {
-    for (const PendingScore& s : channels_[m].takePending())
+    for (const PendingScore& s : channels_[m].pending())
     {
       queued.emplace_back(s.stamp, m, s.score);
     }
+    channels_[m].clearPending();
   }
-  std::stable_sort(queued.begin(), queued.end());
+  std::sort(queued.begin(), queued.end());
   for (const auto& [stamp, m, score] : queued)
   {
     WindowedStatistics& w = channels_[m].window();

@@ -94,13 +94,6 @@ double ModalityChannel::age(double now) const
   return has_newest_ ? now - newest_stamp_ : -1.0;
 }
 
-std::vector<PendingScore> ModalityChannel::takePending()
-{
-  std::vector<PendingScore> out;
-  out.swap(pending_);
-  return out;
-}
-
 void ModalityChannel::reset()
 {
   window_.clear();

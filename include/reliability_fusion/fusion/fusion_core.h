@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <Eigen/Core>
@@ -110,6 +111,7 @@ private:
   FusionParameters parameters_;
   std::vector<std::string> names_;
   std::vector<ModalityChannel> channels_;
+  std::vector<std::tuple<double, std::size_t, double>> queued_;  ///< robot step: scores in stamp order
   ThesisEstimator thesis_;
   RobotEstimator robot_;
   bool has_clock_ = false;

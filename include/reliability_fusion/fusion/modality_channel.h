@@ -80,9 +80,11 @@ public:
   bool hasNewest() const { return has_newest_; }
   double newestStamp() const { return newest_stamp_; }
 
-  /// The queued scores, oldest first; the queue is left empty.
-  std::vector<PendingScore> takePending();
+  /// The queued scores, oldest first, until clearPending().
+  const std::vector<PendingScore>& pending() const { return pending_; }
   std::size_t pendingCount() const { return pending_.size(); }
+  /// Empties the queue (keeping its memory).
+  void clearPending() { pending_.clear(); }
 
   WindowedStatistics& window() { return window_; }
   const WindowedStatistics& window() const { return window_; }

@@ -25,10 +25,11 @@ TEST(ModalityChannel, QueuesAcceptedScoresUntilTaken)
   EXPECT_EQ(c.add(score(1.1, 1.4), 1.1, 1.0, false), InputStatus::Clamped);
   EXPECT_EQ(c.pendingCount(), 2u);
   EXPECT_EQ(c.window().fill(), 0u) << "the window is the estimator's to fill";
-  const auto pending = c.takePending();
+  const auto& pending = c.pending();
   ASSERT_EQ(pending.size(), 2u);
   EXPECT_DOUBLE_EQ(pending[1].score, 1.0);
   EXPECT_DOUBLE_EQ(pending[1].stamp, 1.1);
+  c.clearPending();
   EXPECT_EQ(c.pendingCount(), 0u);
   EXPECT_EQ(c.counters().clamped, 1u);
 }
@@ -57,7 +58,7 @@ TEST(ModalityChannel, NotDetectedKeepsItFreshAndQueuesZeroOnlyWhenAsked)
   nobody.stamp = 4.1;
   EXPECT_EQ(c.add(nobody, 4.1, 1.0, true), InputStatus::NotDetected);
   ASSERT_EQ(c.pendingCount(), 1u);
-  EXPECT_DOUBLE_EQ(c.takePending()[0].score, 0.0);
+  EXPECT_DOUBLE_EQ(c.pending()[0].score, 0.0);
   EXPECT_EQ(c.counters().not_detected, 2u);
 }
 
