@@ -124,6 +124,9 @@ endforeach()
 target_link_libraries(fusion_node reliability_fusion_ros ${catkin_LIBRARIES})
 target_link_libraries(camera_scorer_node reliability_fusion_camera_ros ${catkin_LIBRARIES})
 target_link_libraries(cloud_scorer_node reliability_fusion_cloud_ros ${catkin_LIBRARIES})
+add_executable(pipeline_manager src/nodes/pipeline_manager_node.cpp)
+target_link_libraries(pipeline_manager reliability_fusion_ros ${catkin_LIBRARIES})
+target_compile_options(pipeline_manager PRIVATE ${RF_WARNINGS})
 
 # ---- Offline tools (no master) ------------------------------------------------------------------
 add_executable(replay src/tools/replay_main.cpp)
@@ -164,7 +167,7 @@ install(TARGETS reliability_fusion_core reliability_fusion_io reliability_fusion
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS replay score_video score_clouds make_demo_bag evaluate fusion_node camera_scorer_node
-  cloud_scorer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  cloud_scorer_node pipeline_manager RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 catkin_install_python(PROGRAMS scripts/record_fused.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
