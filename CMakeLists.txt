@@ -82,8 +82,15 @@ target_include_directories(reliability_fusion_camera SYSTEM PUBLIC ${OpenCV_INCL
 target_link_libraries(reliability_fusion_camera ${OpenCV_LIBS})
 target_compile_options(reliability_fusion_camera PRIVATE ${RF_WARNINGS} -Wno-deprecated-copy)
 
-# ---- ROS-free point-cloud scorer: PCL inside src/cloud/cloud_scorer.cpp only --------------------
+# ---- ROS-free point-cloud scorer: PCL inside src/cloud/pcl_backend.cpp only ---------------------
 add_library(reliability_fusion_cloud
+  src/cloud/cloud_parameters.cpp
+  src/cloud/pcl_backend.cpp
+  src/cloud/ground.cpp
+  src/cloud/clustering.cpp
+  src/cloud/cluster_splitting.cpp
+  src/cloud/person_features.cpp
+  src/cloud/cloud_tracker.cpp
   src/cloud/cloud_scorer.cpp
   src/cloud/synthetic_scene.cpp
   src/core/fusion_parameters.cpp)

@@ -1,0 +1,25 @@
+// Splitting of the point-cloud scorer: a cluster wider than split_extent (people walking shoulder
+// to shoulder) is cut at the peaks of its height profile along its principal axis (their heads).
+#pragma once
+
+#include <vector>
+
+#include "reliability_fusion/cloud/cloud_parameters.h"
+#include "reliability_fusion/cloud/clustering.h"
+#include "reliability_fusion/cloud/ground.h"
+
+namespace reliability_fusion
+{
+
+/// Head peaks of a height profile (the highest point per bin): local maxima at least top_min high
+/// and no lower than any bin within split_peak_distance, at least split_peak_distance apart, with
+/// a dip of at least split_dip below the lower of two neighbouring peaks. Returns bin indices.
+std::vector<int> headPeaks(const std::vector<float>& profile, float bin, const CloudScorerParameters& p);
+
+/// Every cluster wider than p.split_extent along its principal axis with two or more head peaks
+/// is replaced by one part per peak (each point goes to the nearest peak; parts below
+/// min_cluster_points are dropped). p.split_extent 0: the clusters are returned unchanged.
+std::vector<ClusterIndices> splitAtHeadPeaks(std::vector<ClusterIndices> clusters, const OffGroundPoints& objects,
+                                             const GroundFrame& ground, const CloudScorerParameters& p);
+
+}  // namespace reliability_fusion

@@ -1,0 +1,73 @@
+#include "reliability_fusion/cloud/cloud_parameters.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "reliability_fusion/fusion_parameters.h"
+
+namespace reliability_fusion
+{
+
+void CloudScorerParameters::validate() const
+{
+  auto positive = [](const char* name, float v) {
+    if (!(v > 0.0f) || !std::isfinite(v))
+      throw std::invalid_argument(parameterError(name, v, "finite and > 0"));
+  };
+  positive("max_range", max_range);
+  if (!(min_range >= 0.0f && min_range < max_range))
+    throw std::invalid_argument(parameterError("min_range", min_range, "in [0, max_range)"));
+  positive("max_height", max_height);
+  if (!(voxel_size >= 0.0f && voxel_size <= 1.0f))
+    throw std::invalid_argument(parameterError("voxel_size", voxel_size, "in [0, 1] m (0: no downsampling)"));
+  if (up_axis != "z" && up_axis != "-y")
+    throw std::invalid_argument(parameterError("up_axis", "'" + up_axis + "'", "'z' (body, LiDAR frames) or '-y' (optical frames)"));
+  if (clustering != "grid" && clustering != "euclidean")
+    throw std::invalid_argument(parameterError("clustering", "'" + clustering + "'", "'grid' or 'euclidean'"));
+  if (ground_method != "ransac" && ground_method != "height_band")
+    throw std::invalid_argument(parameterError("ground_method", "'" + ground_method + "'", "'ransac' or 'height_band'"));
+  positive("ground_band", ground_band);
+  if (!(ground_fallback_percentile >= 0.0f && ground_fallback_percentile <= 50.0f))
+    throw std::invalid_argument(parameterError("ground_fallback_percentile", ground_fallback_percentile, "in [0, 50] (0: off)"));
+  positive("ground_tolerance", ground_tolerance);
+  if (ground_sample < 100)
+    throw std::invalid_argument(parameterError("ground_sample", std::to_string(ground_sample), "an integer >= 100"));
+  if (!(ground_max_tilt_deg > 0.0f && ground_max_tilt_deg < 90.0f))
+    throw std::invalid_argument(parameterError("ground_max_tilt_deg", ground_max_tilt_deg, "in (0, 90)"));
+  positive("cluster_tolerance", cluster_tolerance);
+  if (!(split_extent >= 0.0f) || !(split_peak_distance > 0.0f) || !(split_dip >= 0.0f))
+    throw std::invalid_argument(parameterError("split_extent", split_extent, ">= 0 (with split_peak_distance > 0, split_dip >= 0)"));
+  if (min_cluster_points < 1 || max_cluster_points < min_cluster_points)
+    throw std::invalid_argument(parameterError("min_cluster_points", std::to_string(min_cluster_points),
+                                               "an integer in [1, max_cluster_points]"));
+  if (!(top_min > 0.0f && top_max > top_min))
+    throw std::invalid_argument(parameterError("top_min", top_min, "in (0, top_max)"));
+  positive("bottom_max", bottom_max);
+  positive("width_max", width_max);
+  positive("extent_max", extent_max);
+  positive("soft", soft);
+  positive("density_reference", density_reference);
+  positive("coverage_bin", coverage_bin);
+  if (!(width_min >= 0.0f && width_min < width_max))
+    throw std::invalid_argument(parameterError("width_min", width_min, "in [0, width_max)"));
+  positive("head_ratio_max", head_ratio_max);
+  positive("support_points", support_points);
+  for (float w : { weight_top, weight_bottom, weight_width, weight_extent, weight_density, weight_coverage, weight_head,
+                  weight_support })
+    if (!(w >= 0.0f) || !std::isfinite(w))
+      throw std::invalid_argument(parameterError("weight_*", w, ">= 0"));
+  if (weight_top + weight_bottom + weight_width + weight_extent + weight_density + weight_coverage + weight_head +
+          weight_support <= 0.0f)
+    throw std::invalid_argument(parameterError("weight_*", 0.0, "not all 0"));
+  if (!(fov_min_deg >= -180.0f && fov_max_deg <= 180.0f && fov_min_deg < fov_max_deg))
+    throw std::invalid_argument(parameterError("fov_min_deg", fov_min_deg, "in [-180, fov_max_deg) with fov_max_deg <= 180"));
+  if (!(start_score >= 0.0f && start_score <= 1.0f))
+    throw std::invalid_argument(parameterError("start_score", start_score, "in [0, 1]"));
+  if (!(match_score >= 0.0f && match_score <= 1.0f))
+    throw std::invalid_argument(parameterError("match_score", match_score, "in [0, 1]"));
+  positive("gate", gate);
+  if (lost_clouds < 0)
+    throw std::invalid_argument(parameterError("lost_clouds", std::to_string(lost_clouds), "an integer >= 0"));
+}
+
+}  // namespace reliability_fusion

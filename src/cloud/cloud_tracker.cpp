@@ -1,0 +1,84 @@
+#include "reliability_fusion/cloud/cloud_tracker.h"
+
+#include <cmath>
+
+namespace reliability_fusion
+{
+
+void CloudTracker::reset()
+{
+  has_track_ = false;
+  missed_ = 0;
+  velocity_.setZero();
+}
+
+int CloudTracker::update(const std::vector<ClusterScore>& clusters, const Eigen::Isometry3f& to_work,
+                         const GroundFrame& ground)
+{
+  int chosen = -1;
+  if (has_track_)
+    chosen = continueTrack(clusters, to_work, ground);
+  if (!has_track_)
+    chosen = startTrack(clusters, to_work);
+  return chosen;
+}
+
+int CloudTracker::continueTrack(const std::vector<ClusterScore>& clusters, const Eigen::Isometry3f& to_work,
+                                const GroundFrame& ground)
+{
+  const Eigen::Vector3f prediction = position_ + velocity_;
+  float best = p_.gate;
+  int chosen = -1;
+  for (std::size_t i = 0; i < clusters.size(); ++i)
+  {
+    if (clusters[i].score < p_.match_score)
+      continue;
+    const Eigen::Vector3f d = Eigen::Vector3f(to_work * clusters[i].centroid) - prediction;
+    const float distance = std::hypot(ground.forward.dot(d), ground.left.dot(d));
+    if (distance <= best)
+    {
+      best = distance;
+      chosen = static_cast<int>(i);
+    }
+  }
+  if (chosen >= 0)
+  {
+    const Eigen::Vector3f now = to_work * clusters[static_cast<std::size_t>(chosen)].centroid;
+    velocity_ = 0.5f * (now - position_) + 0.5f * velocity_;
+    position_ = now;
+    missed_ = 0;
+  }
+  else
+  {
+    position_ = prediction;
+    if (++missed_ > p_.lost_clouds)
+      reset();
+  }
+  return chosen;
+}
+
+int CloudTracker::startTrack(const std::vector<ClusterScore>& clusters, const Eigen::Isometry3f& to_work)
+{
+  float nearest = 1e9f;
+  int chosen = -1;
+  for (std::size_t i = 0; i < clusters.size(); ++i)
+  {
+    const ClusterScore& c = clusters[i];
+    if (c.score >= p_.start_score && c.in_fov && c.range < nearest)
+    {
+      nearest = c.range;
+      chosen = static_cast<int>(i);
+    }
+  }
+  if (chosen >= 0)
+  {
+    has_track_ = true;
+    id_ = next_id_++;
+    position_ = to_work * clusters[static_cast<std::size_t>(chosen)].centroid;
+    velocity_.setZero();
+    missed_ = 0;
+  }
+  return chosen;
+}
+
+}  // namespace reliability_fusion
