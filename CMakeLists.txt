@@ -90,8 +90,10 @@ add_library(reliability_fusion_cloud
   src/cloud/clustering.cpp
   src/cloud/cluster_splitting.cpp
   src/cloud/person_features.cpp
+  src/cloud/visibility.cpp
   src/cloud/cloud_tracker.cpp
   src/cloud/cloud_scorer.cpp
+  src/cloud/cloud_files.cpp
   src/cloud/synthetic_scene.cpp
   src/core/fusion_parameters.cpp)
 target_include_directories(reliability_fusion_cloud SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
@@ -206,12 +208,13 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_reliability_colour test/test_reliability_colour.cpp)
   target_link_libraries(test_reliability_colour reliability_fusion_core gtest_main)
   target_compile_options(test_reliability_colour PRIVATE ${RF_WARNINGS})
-  foreach(t test_cloud_scorer test_synthetic_scene)
+  foreach(t test_cloud_scorer test_cloud_steps test_cloud_tracker test_synthetic_scene)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} reliability_fusion_cloud)
   endforeach()
   foreach(t test_windowed_statistics test_fusion_parameters test_fusion_core test_position_fusion test_replay
-            test_person_detector test_person_tracker test_camera_scorer test_cloud_scorer test_synthetic_scene)
+            test_person_detector test_person_tracker test_camera_scorer test_cloud_scorer test_cloud_steps
+            test_cloud_tracker test_synthetic_scene)
     target_compile_options(${t} PRIVATE ${RF_WARNINGS})
     target_link_libraries(${t} gtest_main)
   endforeach()

@@ -96,7 +96,7 @@ TEST(CloudScorer, TheScoreFallsWithRangeAsTheClusterThins)
     const float score = c ? c->score : 0.0f;
     const int points = c ? c->points : 0;
     EXPECT_LE(score, previous + 1e-6f) << "at " << x << " m";
-    EXPECT_LT(points, previous_points) << "at " << x << " m";
+    EXPECT_LE(points, previous_points) << "at " << x << " m";  // (the voxel grid keeps some equal)
     previous = score;
     previous_points = points;
   }
@@ -141,8 +141,12 @@ TEST(CloudScorer, ANewTrackStartsOnTheNearestPersonInTheFieldOfView)
   const CloudScore r = scorer.process(scan(s));
   ASSERT_TRUE(r.detected);
   EXPECT_NEAR(r.position.x(), 9.0f, 0.2f);
-  CloudScorer all{ CloudScorerParameters() };
+  p.fov_min_deg = -180.0f;  // all around
+  p.fov_max_deg = 180.0f;
+  CloudScorer all(p);
   EXPECT_NEAR(all.process(scan(s)).position.x(), -4.0f, 0.2f);
+  CloudScorer forward_half{ CloudScorerParameters() };  // the default: the robot's forward half
+  EXPECT_NEAR(forward_half.process(scan(s)).position.x(), 9.0f, 0.2f);
 }
 
 TEST(CloudScorer, AnRgbdCameraInItsOpticalFrame)
@@ -250,7 +254,12 @@ TEST(CloudScorer, ParametersAreValidated)
     }
   };
   expectError([](CloudScorerParameters& p) { p.max_range = 0; }, "max_range");
-  expectError([](CloudScorerParameters& p) { p.min_range = 20; }, "min_range");
+  expectError([](CloudScorerParameters& p) { p.min_range = 40; }, "min_range");
+  expectError([](CloudScorerParameters& p) { p.ground_cell = -1; }, "ground_cell");
+  expectError([](CloudScorerParameters& p) { p.ground_max_step = 0; }, "ground_max_step");
+  expectError([](CloudScorerParameters& p) { p.calibration_slope = 0; }, "calibration_slope");
+  expectError([](CloudScorerParameters& p) { p.switch_clouds = 0; }, "switch_clouds");
+  expectError([](CloudScorerParameters& p) { p.visible_min = 0; }, "visible_min");
   expectError([](CloudScorerParameters& p) { p.voxel_size = -1; }, "voxel_size");
   expectError([](CloudScorerParameters& p) { p.ground_method = "magic"; }, "ground_method");
   expectError([](CloudScorerParameters& p) { p.clustering = "dbscan"; }, "clustering");
@@ -284,4 +293,92 @@ TEST(CloudScorer, PeopleShoulderToShoulderAreSplitAtTheirHeads)
   ASSERT_TRUE(m);
   EXPECT_GT(m->extent, 0.9f);
   EXPECT_LT(m->score, 0.5f);
+}
+
+TEST(CloudScorer, ScoresAreCalibratedConfidencesNeverExactlyZeroOrOne)
+{
+  SyntheticScene s;
+  s.wall_y = 3.0f;
+  s.addPerson(5.0f, 0.5f);
+  s.addPole(4.0f, -1.5f);
+  s.addBox(7.0f, 1.5f, 0.5f, 0.5f, 1.2f);
+  CloudScorer scorer{ CloudScorerParameters() };
+  const CloudScore r = scorer.process(scan(s));
+  ASSERT_GE(r.clusters.size(), 3u);
+  for (const auto& c : r.clusters)
+  {
+    EXPECT_GT(c.score, 0.0f);
+    EXPECT_LT(c.score, 1.0f);
+    EXPECT_FLOAT_EQ(c.score, calibratedScore(c.likeness, scorer.parameters()));
+  }
+  // a perfect-looking person: likeness 1, calibrated to 0.92 (what the labelled scans support)
+  const ClusterScore* person = clusterNear(r, 5.0f, 0.5f);
+  ASSERT_TRUE(person);
+  EXPECT_NEAR(person->likeness, 1.0f, 1e-5f);
+  EXPECT_NEAR(person->score, 0.917f, 0.002f);
+}
+
+TEST(CloudScorer, ACyclistScoresAsAPerson)
+{
+  SyntheticScene s;
+  s.addPerson(12.0f, 2.0f, 1.7f);
+  s.addBox(12.0f, 2.0f, 0.08f, 1.8f, 0.9f);  // the bicycle under the rider, 1.8 m long, seen side-on
+  CloudScorer scorer{ CloudScorerParameters() };
+  const CloudScore r = scorer.process(scan(s));
+  const ClusterScore* c = clusterNear(r, 12.0f, 2.0f);
+  ASSERT_TRUE(c);
+  EXPECT_GT(c->extent, 1.6f);
+  EXPECT_GT(c->score, 0.5f);
+}
+
+TEST(CloudScorer, APersonHalfHiddenBehindACarIsFound)
+{
+  SyntheticScene s;
+  s.addBox(8.0f, 0.0f, 1.8f, 4.0f, 1.1f);  // a car across the view, 1.1 m high
+  s.addPerson(12.0f, 0.0f);
+  CloudScorerParameters p;
+  CloudScorer scorer(p);
+  const CloudScore r = scorer.process(scan(s));
+  const ClusterScore* c = clusterNear(r, 12.0f, 0.0f);
+  ASSERT_TRUE(c);
+  EXPECT_GT(c->bottom, 0.7f) << "only the upper body is in view";
+  EXPECT_GT(c->hidden_below, c->bottom - 0.2f) << "the car hides the rest (to a scan line)";
+  EXPECT_GT(c->score, 0.5f);
+  ASSERT_TRUE(r.detected);
+  EXPECT_NEAR(r.position.x(), 12.0f, 0.3f);
+  // the same upper body floating in the open is not a person
+  SyntheticScene open;
+  open.cylinders.push_back({ { 12.0f, 0.0f }, 0.19f, 1.0f, 1.45f });
+  open.spheres.push_back({ { 12.0f, 0.0f, 1.64f }, 0.11f });
+  const CloudScore o = scorer.process(scan(open));
+  const ClusterScore* f = clusterNear(o, 12.0f, 0.0f);
+  ASSERT_TRUE(f);
+  EXPECT_LT(f->hidden_below, 0.5f);
+  EXPECT_LT(f->score, 0.3f);
+}
+
+TEST(CloudScorer, HeightsFollowASlopedStreet)
+{
+  // the street rises 6% from 5 m ahead: 1.2 m higher at 25 m; a person stands there
+  SyntheticScene s;
+  s.addPerson(25.0f, 1.0f);
+  auto pts = scan(s);
+  auto rise = [](float x) { return 0.06f * std::max(0.0f, x - 5.0f); };
+  for (auto& q : pts)
+    q.z() += rise(q.x());
+  CloudScorer local{ CloudScorerParameters() };
+  const CloudScore r = local.process(pts);
+  const ClusterScore* c = clusterNear(r, 25.0f, 1.0f);
+  ASSERT_TRUE(c);
+  EXPECT_NEAR(c->top, 1.75f, 0.2f);
+  EXPECT_GT(c->score, 0.5f);
+  CloudScorerParameters plane;
+  plane.ground_cell = 0.0f;  // the plane alone: the person seems 1.2 m taller
+  CloudScorer flat(plane);
+  const CloudScore f = flat.process(pts);
+  const ClusterScore* d = clusterNear(f, 25.0f, 1.0f);
+  if (d)
+  {
+    EXPECT_GT(d->top, 2.2f);
+  }
 }

@@ -30,6 +30,9 @@ void CloudScorerParameters::validate() const
   if (!(ground_fallback_percentile >= 0.0f && ground_fallback_percentile <= 50.0f))
     throw std::invalid_argument(parameterError("ground_fallback_percentile", ground_fallback_percentile, "in [0, 50] (0: off)"));
   positive("ground_tolerance", ground_tolerance);
+  if (!(ground_cell >= 0.0f && ground_cell <= 10.0f))
+    throw std::invalid_argument(parameterError("ground_cell", ground_cell, "in [0, 10] m (0: the plane alone)"));
+  positive("ground_max_step", ground_max_step);
   if (ground_sample < 100)
     throw std::invalid_argument(parameterError("ground_sample", std::to_string(ground_sample), "an integer >= 100"));
   if (!(ground_max_tilt_deg > 0.0f && ground_max_tilt_deg < 90.0f))
@@ -52,20 +55,30 @@ void CloudScorerParameters::validate() const
     throw std::invalid_argument(parameterError("width_min", width_min, "in [0, width_max)"));
   positive("head_ratio_max", head_ratio_max);
   positive("support_points", support_points);
+  positive("visible_min", visible_min);
+  if (!(torso_min >= 0.0f && torso_min < 2.0f))
+    throw std::invalid_argument(parameterError("torso_min", torso_min, "in [0, 2) m"));
   for (float w : { weight_top, weight_bottom, weight_width, weight_extent, weight_density, weight_coverage, weight_head,
-                  weight_support })
+                  weight_support, weight_visible, weight_torso })
     if (!(w >= 0.0f) || !std::isfinite(w))
       throw std::invalid_argument(parameterError("weight_*", w, ">= 0"));
   if (weight_top + weight_bottom + weight_width + weight_extent + weight_density + weight_coverage + weight_head +
-          weight_support <= 0.0f)
+          weight_support + weight_visible + weight_torso <= 0.0f)
     throw std::invalid_argument(parameterError("weight_*", 0.0, "not all 0"));
   if (!(fov_min_deg >= -180.0f && fov_max_deg <= 180.0f && fov_min_deg < fov_max_deg))
     throw std::invalid_argument(parameterError("fov_min_deg", fov_min_deg, "in [-180, fov_max_deg) with fov_max_deg <= 180"));
+  if (!std::isfinite(calibration_offset))
+    throw std::invalid_argument(parameterError("calibration_offset", calibration_offset, "finite"));
+  positive("calibration_slope", calibration_slope);
   if (!(start_score >= 0.0f && start_score <= 1.0f))
     throw std::invalid_argument(parameterError("start_score", start_score, "in [0, 1]"));
   if (!(match_score >= 0.0f && match_score <= 1.0f))
     throw std::invalid_argument(parameterError("match_score", match_score, "in [0, 1]"));
   positive("gate", gate);
+  if (switch_clouds < 1)
+    throw std::invalid_argument(parameterError("switch_clouds", std::to_string(switch_clouds), "an integer >= 1"));
+  if (!(switch_margin >= 0.0f) || !std::isfinite(switch_margin))
+    throw std::invalid_argument(parameterError("switch_margin", switch_margin, "finite and >= 0"));
   if (lost_clouds < 0)
     throw std::invalid_argument(parameterError("lost_clouds", std::to_string(lost_clouds), "an integer >= 0"));
 }

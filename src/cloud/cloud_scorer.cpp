@@ -4,6 +4,7 @@
 #include "reliability_fusion/cloud/clustering.h"
 #include "reliability_fusion/cloud/ground.h"
 #include "reliability_fusion/cloud/pcl_backend.h"
+#include "reliability_fusion/cloud/visibility.h"
 
 namespace reliability_fusion
 {
@@ -33,6 +34,25 @@ std::vector<Eigen::Vector3f> regionOfInterest(const std::vector<Eigen::Vector3f>
   return roi;
 }
 
+void scoreClusters(const std::vector<ClusterIndices>& clusters, const OffGroundPoints& objects, const ViewLimits& view,
+                   const GroundFrame& ground, const CloudScorerParameters& p, std::vector<ClusterScore>& scored)
+{
+  std::vector<Eigen::Vector2f> polar;  // made once, when a cluster's bottom needs explaining
+  for (std::size_t i = 0; i < scored.size(); ++i)
+  {
+    ClusterScore& c = scored[i];
+    c.top_cut = topCut(c.top, c.range, view);
+    if (c.bottom > p.bottom_max)
+    {
+      if (polar.empty())
+        polar = polarCoordinates(objects, ground);
+      c.hidden_below = hiddenBelow(clusters[i], objects, polar, view);
+    }
+    c.likeness = personLikeness(c, p);
+    c.score = calibratedScore(c.likeness, p);
+  }
+}
+
 CloudScore CloudScorer::process(const std::vector<Eigen::Vector3f>& input,
                                 const std::optional<Eigen::Isometry3f>& sensor_to_base)
 {
@@ -49,7 +69,7 @@ CloudScore CloudScorer::process(const std::vector<Eigen::Vector3f>& input,
     cloud = voxelGridFilter(cloud, p.voxel_size);
 
   // 3. ground: the plane that defines "up" and the heights
-  const GroundFrame ground = findGround(cloud, origin, to_work, sensor_to_base.has_value(), p);
+  const GroundFrame ground = findGround(cloud, origin, sensor_to_base.has_value(), p);
   result.ground_found = ground.found;
   result.ground_fallback = ground.fallback;
   if (!ground.found)
@@ -66,6 +86,7 @@ CloudScore CloudScorer::process(const std::vector<Eigen::Vector3f>& input,
   result.clusters.reserve(clusters.size());
   for (const auto& idx : clusters)
     result.clusters.push_back(clusterFeatures(idx, objects, ground, origin, to_input, p));
+  scoreClusters(clusters, objects, viewLimits(cloud, ground), ground, p, result.clusters);
 
   // 7. tracking
   const int chosen = tracker_.update(result.clusters, to_work, ground);

@@ -9,6 +9,7 @@ void CloudTracker::reset()
 {
   has_track_ = false;
   missed_ = 0;
+  challenged_ = 0;
   velocity_.setZero();
 }
 
@@ -19,8 +20,33 @@ int CloudTracker::update(const std::vector<ClusterScore>& clusters, const Eigen:
   if (has_track_)
     chosen = continueTrack(clusters, to_work, ground);
   if (!has_track_)
-    chosen = startTrack(clusters, to_work);
-  return chosen;
+    return startTrack(clusters, to_work);
+  if (betterPerson(clusters, chosen) < 0)
+  {
+    challenged_ = 0;
+    return chosen;
+  }
+  if (++challenged_ < p_.switch_clouds)
+    return chosen;
+  reset();  // the track started on the wrong cluster, or a nearer person came: give it up
+  return startTrack(clusters, to_work);
+}
+
+int CloudTracker::betterPerson(const std::vector<ClusterScore>& clusters, int tracked) const
+{
+  int best = -1;
+  for (std::size_t i = 0; i < clusters.size(); ++i)
+  {
+    const ClusterScore& c = clusters[i];
+    if (static_cast<int>(i) != tracked && c.score >= p_.start_score && c.in_fov &&
+        (best < 0 || c.range < clusters[static_cast<std::size_t>(best)].range))
+      best = static_cast<int>(i);
+  }
+  if (best < 0 || tracked < 0)
+    return best;  // none, or the track coasts while a person is in view
+  const ClusterScore& t = clusters[static_cast<std::size_t>(tracked)];
+  const bool weak = t.score < p_.start_score || !t.in_fov;
+  return weak || clusters[static_cast<std::size_t>(best)].range < t.range - p_.switch_margin ? best : -1;
 }
 
 int CloudTracker::continueTrack(const std::vector<ClusterScore>& clusters, const Eigen::Isometry3f& to_work,

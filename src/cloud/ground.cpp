@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "reliability_fusion/cloud/pcl_backend.h"
 
@@ -10,6 +11,8 @@ namespace reliability_fusion
 
 namespace
 {
+constexpr float kGapSlope = 0.1f;  // how far the unseen ground may drift per metre (a 10% grade)
+
 // The axis assumed roughly up before a plane is found (REP 103: optical frames have y down).
 Eigen::Vector3f assumedUp(bool has_transform, const CloudScorerParameters& p)
 {
@@ -19,7 +22,8 @@ Eigen::Vector3f assumedUp(bool has_transform, const CloudScorerParameters& p)
 }
 
 // Normalises a fitted plane to point up from the ground to the sensor; false when implausible as
-// a ground: the sensor not 0.05-5 m above it, or more than 5% of the sample below it.
+// a ground: the sensor not 0.05-5 m above it, or more than 5% of the sample below it (by more than
+// 3 ground_tolerance + 5% of the distance from the sensor: a street is not a plane).
 bool plausibleGround(const PlaneFit& fit, const std::vector<Eigen::Vector3f>& sample, const Eigen::Vector3f& origin,
                      const CloudScorerParameters& p, Eigen::Vector3f& n, float& d)
 {
@@ -39,7 +43,7 @@ bool plausibleGround(const PlaneFit& fit, const std::vector<Eigen::Vector3f>& sa
   }
   std::size_t below = 0;
   for (const auto& q : sample)
-    below += n.dot(q) + d < -3.0f * p.ground_tolerance ? 1 : 0;
+    below += n.dot(q) + d < -3.0f * p.ground_tolerance - 0.05f * (q - origin).norm() ? 1 : 0;
   return sensor_height >= 0.05f && sensor_height <= 5.0f && below <= sample.size() / 20;
 }
 
@@ -69,11 +73,11 @@ bool fallbackGround(const std::vector<Eigen::Vector3f>& cloud, const Eigen::Vect
   return true;
 }
 
-// Plane coordinates: forward (the sensor's forward axis projected on the ground), left.
-void setPlaneAxes(const Eigen::Isometry3f& to_work, bool has_transform, const CloudScorerParameters& p,
-                  GroundFrame& ground)
+// Plane coordinates: forward (projected on the ground: the base frame's x with a transform, the
+// robot's forward; else the sensor's forward axis), left.
+void setPlaneAxes(bool has_transform, const CloudScorerParameters& p, GroundFrame& ground)
 {
-  Eigen::Vector3f forward_axis = to_work.linear() * Eigen::Vector3f::UnitX();
+  Eigen::Vector3f forward_axis = Eigen::Vector3f::UnitX();
   if (!has_transform && p.up_axis == "-y")
     forward_axis = Eigen::Vector3f::UnitZ();  // an optical frame looks along z
   const Eigen::Vector3f& up = ground.up;
@@ -119,8 +123,8 @@ bool ransacGround(const std::vector<Eigen::Vector3f>& sample, const Eigen::Vecto
   return false;
 }
 
-GroundFrame findGround(const std::vector<Eigen::Vector3f>& cloud, const Eigen::Vector3f& origin,
-                       const Eigen::Isometry3f& to_work, bool has_transform, const CloudScorerParameters& p)
+GroundFrame findGround(const std::vector<Eigen::Vector3f>& cloud, const Eigen::Vector3f& origin, bool has_transform,
+                       const CloudScorerParameters& p)
 {
   GroundFrame ground;
   ground.offset = -p.ground_z;
@@ -138,9 +142,58 @@ GroundFrame findGround(const std::vector<Eigen::Vector3f>& cloud, const Eigen::V
   }
   if (!ground.found && !has_transform && p.ground_fallback_percentile > 0.0f)
     fallbackGround(cloud, origin, p, ground);
-  if (ground.found)
-    setPlaneAxes(to_work, has_transform, p, ground);
+  if (!ground.found)
+    return ground;
+  setPlaneAxes(has_transform, p, ground);
+  ground.origin = origin;
+  // a fitted plane is refined by the local ground; a given height band or the fallback floor is not
+  if (p.ground_cell > 0.0f && !ground.fallback && !(has_transform && p.ground_method == "height_band"))
+    estimateLocalGround(cloud, p.ground_cell, p.max_range, p.ground_max_step, ground);
   return ground;
+}
+
+void estimateLocalGround(const std::vector<Eigen::Vector3f>& cloud, float cell, float max_range, float max_step,
+                         GroundFrame& ground)
+{
+  ground.cell = cell;
+  ground.half = static_cast<int>(std::ceil(max_range / cell)) + 1;
+  ground.local.clear();
+  const int half = ground.half, side = 2 * half + 1;
+  const float none = std::numeric_limits<float>::infinity();
+  std::vector<float> lowest(static_cast<std::size_t>(side) * side, none);
+  for (const auto& q : cloud)
+  {
+    float& l = lowest[static_cast<std::size_t>(ground.cellIndex(q))];
+    l = std::min(l, ground.planeHeight(q));
+  }
+  // per cell: the ground and the metres since it was last seen (a gap lets it drift kGapSlope per metre)
+  std::vector<float> local(lowest.size(), 0.0f), stale(lowest.size(), 0.0f);
+  auto settle = [&](std::size_t c, float predicted, float predicted_stale) {
+    const bool seen = std::fabs(lowest[c] - predicted) <= max_step + kGapSlope * predicted_stale;
+    local[c] = seen ? lowest[c] : predicted;
+    stale[c] = seen ? 0.0f : predicted_stale + cell;
+  };
+  settle(static_cast<std::size_t>(half * side + half), 0.0f, 0.0f);
+  for (int ring = 1; ring <= half; ++ring)
+    for (int y = half - ring; y <= half + ring; ++y)
+      for (int x = half - ring; x <= half + ring; x += (y == half - ring || y == half + ring) ? 1 : 2 * ring)
+      {
+        std::size_t from = 0;  // the neighbour one ring nearer with the lowest ground
+        float predicted = none;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+          {
+            const int nx = x + dx, ny = y + dy;
+            const std::size_t n = static_cast<std::size_t>(ny * side + nx);
+            if (std::max(std::abs(nx - half), std::abs(ny - half)) == ring - 1 && local[n] < predicted)
+            {
+              predicted = local[n];
+              from = n;
+            }
+          }
+        settle(static_cast<std::size_t>(y * side + x), predicted, stale[from]);
+      }
+  ground.local = std::move(local);
 }
 
 Eigen::Vector4f groundInInputFrame(const GroundFrame& ground, const Eigen::Isometry3f& to_work)

@@ -71,6 +71,16 @@ void CloudScorerRos::initialize()
   readParameter(pnh_, "ground_fallback_percentile", p.ground_fallback_percentile, "a number");
   readParameter(pnh_, "ground_sample", p.ground_sample, "an integer");
   readParameter(pnh_, "match_score", p.match_score, "a number");
+  readParameter(pnh_, "switch_clouds", p.switch_clouds, "an integer");
+  readParameter(pnh_, "switch_margin", p.switch_margin, "a number");
+  readParameter(pnh_, "ground_cell", p.ground_cell, "a number");
+  readParameter(pnh_, "ground_max_step", p.ground_max_step, "a number");
+  readParameter(pnh_, "visible_min", p.visible_min, "a number");
+  readParameter(pnh_, "weight_visible", p.weight_visible, "a number");
+  readParameter(pnh_, "torso_min", p.torso_min, "a number");
+  readParameter(pnh_, "weight_torso", p.weight_torso, "a number");
+  readParameter(pnh_, "calibration_offset", p.calibration_offset, "a number");
+  readParameter(pnh_, "calibration_slope", p.calibration_slope, "a number");
   readParameter(pnh_, "weight_top", p.weight_top, "a number");
   readParameter(pnh_, "weight_bottom", p.weight_bottom, "a number");
   readParameter(pnh_, "weight_width", p.weight_width, "a number");

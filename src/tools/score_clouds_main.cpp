@@ -1,10 +1,15 @@
-// score_clouds: the point-cloud scorer on PCD files taken as consecutive frames of one sequence
-// (the tracker runs across them); one CSV row per cloud:
+// score_clouds: the point-cloud scorer on cloud files taken as consecutive frames of one sequence
+// (the tracker runs across them; --each: independent snapshots), or on a bag topic; one CSV row per
+// cloud:
 //   stamp,detected,score,x,y,z,points   (the tracked person's centroid in the cloud's own frame)
-// The second translation unit with PCL (pcl_io), kept apart from the nodelet.
+// Reads PCD (PCL's reader: the second translation unit with PCL, kept apart from the nodelet),
+// KITTI velodyne .bin and nuScenes .pcd.bin.
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <cstdlib>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,6 +18,7 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include "reliability_fusion/cloud/cloud_files.h"
 #include "reliability_fusion/cloud/cloud_scorer.h"
 #include "reliability_fusion/ros/cloud_scorer_ros.h"
 
@@ -22,41 +28,119 @@ namespace
 {
 void usage()
 {
-  std::cout << "usage: score_clouds [options] CLOUD.pcd...\n"
+  std::cout << "usage: score_clouds [options] CLOUD...\n"
                "       score_clouds [options] --bag FILE.bag --topic TOPIC\n"
-               "Scores the tracked person in each PCD file (consecutive frames of one sequence), or in each\n"
+               "Scores the tracked person in each cloud file (consecutive frames of one sequence), or in each\n"
                "sensor_msgs/PointCloud2 of a bag topic, and writes stamp,detected,score,x,y,z,points per cloud\n"
-               "(centroid in the cloud's frame; stamp = the message stamp, or the file index for PCD files).\n"
+               "(centroid in the cloud's frame; stamp = the message stamp, or the file index for files).\n"
+               "Files: PCD (.pcd), KITTI velodyne (.bin: float32 x y z intensity), nuScenes (.pcd.bin: float32\n"
+               "x y z intensity ring); --format pcd|kitti|nuscenes overrides the file name.\n"
                "With a bag, --up-axis auto (the default there) takes -y for optical frames, else z.\n"
-               "options (the CloudScorerNodelet parameters):\n"
+               "options (the CloudScorerNodelet parameters, defaults in brackets):\n"
                "  --up-axis z|-y|auto     roughly-up axis of the cloud's frame (z: LiDAR/body, -y: optical)\n"
-               "                          (z for PCD files; auto = from the frame name with --bag)\n"
-               "  --voxel-size M (0.1)  --max-range M (15)  --min-range M (0.3)  --cluster-tolerance M (0.2)\n"
-               "  --clustering grid|euclidean (grid)  --ground-method ransac|height_band (ransac)\n"
-               "  --fov-min DEG --fov-max DEG (-180 180)  --start-score S (0.5)  --lost-clouds N (5)\n"
-               "  --ground-max-tilt DEG    the floor's normal within this of the up axis (30)\n"
-               "  --clusters FILE          also write every cluster: cloud,x,y,z,top,bottom,width,extent,points,score\n"
+               "                          (z for files; auto = from the frame name with --bag)\n"
+               "  --fov-min DEG --fov-max DEG   the safety field of view, azimuth from the sensor's forward axis\n"
+               "  --each                  score files as independent snapshots (the tracker is reset)\n"
+               "  --clusters FILE         also write every cluster: cloud,x,y,z,top,bottom,width,extent,points,\n"
+               "                          score,range,azimuth,head_ratio,likeness,tracked,hidden_below,top_cut,torso\n"
+               "  --transform X,Y,Z,YAW,PITCH,ROLL  the sensor's pose in a z-up base frame (m, degrees): heights\n"
+               "                          and the field of view's forward axis are then the base frame's\n"
+               "  --clustering grid|euclidean  --ground-method ransac|height_band\n"
+               "  --NAME VALUE            any numeric parameter, NAME with '-' for '_' (e.g. --max-range 30,\n"
+               "                          --ground-max-tilt-deg 30, --start-score 0.5, --lost-clouds 5)\n"
                "  --help\n";
 }
-}  // namespace
 
-int main(int argc, char** argv)
+struct Options
 {
   CloudScorerParameters p;
   std::vector<std::string> files;
-  std::string clusters_file, bag_file, topic;
-  bool up_auto = true;
+  std::string clusters_file, bag_file, topic, format;
+  std::optional<Eigen::Isometry3f> sensor_to_base;
+  bool up_auto = true, each = false;
+};
+
+// Numeric parameters by option name (--max-range for max_range).
+std::map<std::string, float*> floatOptions(CloudScorerParameters& p)
+{
+  return { { "min-range", &p.min_range }, { "max-range", &p.max_range }, { "max-height", &p.max_height },
+           { "voxel-size", &p.voxel_size }, { "ground-band", &p.ground_band }, { "ground-z", &p.ground_z },
+           { "ground-tolerance", &p.ground_tolerance }, { "ground-max-tilt-deg", &p.ground_max_tilt_deg },
+           { "ground-max-tilt", &p.ground_max_tilt_deg }, { "ground-fallback-percentile", &p.ground_fallback_percentile },
+           { "ground-cell", &p.ground_cell }, { "ground-max-step", &p.ground_max_step },
+           { "cluster-tolerance", &p.cluster_tolerance }, { "split-extent", &p.split_extent },
+           { "split-peak-distance", &p.split_peak_distance }, { "split-dip", &p.split_dip },
+           { "top-min", &p.top_min }, { "top-max", &p.top_max }, { "bottom-max", &p.bottom_max },
+           { "width-min", &p.width_min }, { "width-max", &p.width_max }, { "head-ratio-max", &p.head_ratio_max },
+           { "extent-max", &p.extent_max }, { "soft", &p.soft }, { "density-reference", &p.density_reference },
+           { "support-points", &p.support_points }, { "fov-min", &p.fov_min_deg }, { "fov-max", &p.fov_max_deg },
+           { "fov-min-deg", &p.fov_min_deg }, { "fov-max-deg", &p.fov_max_deg }, { "start-score", &p.start_score },
+           { "gate", &p.gate }, { "match-score", &p.match_score }, { "weight-top", &p.weight_top },
+           { "weight-bottom", &p.weight_bottom }, { "weight-width", &p.weight_width },
+           { "weight-extent", &p.weight_extent }, { "weight-density", &p.weight_density },
+           { "weight-coverage", &p.weight_coverage }, { "weight-head", &p.weight_head },
+           { "weight-support", &p.weight_support }, { "calibration-offset", &p.calibration_offset },
+           { "weight-visible", &p.weight_visible }, { "weight-torso", &p.weight_torso }, { "torso-min", &p.torso_min }, { "switch-margin", &p.switch_margin }, { "visible-min", &p.visible_min },
+           { "calibration-slope", &p.calibration_slope } };
+}
+
+std::map<std::string, int*> intOptions(CloudScorerParameters& p)
+{
+  return { { "min-cluster-points", &p.min_cluster_points }, { "max-cluster-points", &p.max_cluster_points },
+           { "ground-sample", &p.ground_sample }, { "lost-clouds", &p.lost_clouds },
+           { "switch-clouds", &p.switch_clouds } };
+}
+
+// "x,y,z,yaw,pitch,roll" (metres, degrees: static_transform_publisher's order): the sensor's pose
+// in a z-up base frame.
+bool parseTransform(const std::string& v, std::optional<Eigen::Isometry3f>& out)
+{
+  std::vector<float> a;
+  std::size_t start = 0;
+  while (start <= v.size())
+  {
+    const std::size_t end = std::min(v.find(',', start), v.size());
+    const std::string item = v.substr(start, end - start);
+    char* stop = nullptr;
+    const double d = std::strtod(item.c_str(), &stop);
+    if (item.empty() || *stop != '\0' || !std::isfinite(d))
+      return false;
+    a.push_back(static_cast<float>(d));
+    start = end + 1;
+  }
+  if (a.size() != 6)
+    return false;
+  const float k = static_cast<float>(M_PI) / 180.0f;
+  Eigen::Isometry3f t = Eigen::Isometry3f::Identity();
+  t.translation() = Eigen::Vector3f(a[0], a[1], a[2]);
+  t.linear() = (Eigen::AngleAxisf(a[3] * k, Eigen::Vector3f::UnitZ()) * Eigen::AngleAxisf(a[4] * k, Eigen::Vector3f::UnitY()) *
+                Eigen::AngleAxisf(a[5] * k, Eigen::Vector3f::UnitX()))
+                   .toRotationMatrix();
+  out = t;
+  return true;
+}
+
+// Parses the command line into `o`; returns 0 to go on, else the exit status (1 after --help).
+int parseArguments(int argc, char** argv, Options& o)
+{
+  auto floats = floatOptions(o.p);
+  auto ints = intOptions(o.p);
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h")
     {
       usage();
-      return 0;
+      return 1;
+    }
+    if (a == "--each")
+    {
+      o.each = true;
+      continue;
     }
     if (a.rfind("--", 0) != 0)
     {
-      files.push_back(a);
+      o.files.push_back(a);
       continue;
     }
     if (i + 1 >= argc)
@@ -64,139 +148,193 @@ int main(int argc, char** argv)
       std::cerr << "score_clouds: option " << a << " needs a value\n";
       return 2;
     }
-    const std::string v = argv[++i];
+    const std::string name = a.substr(2), v = argv[++i];
     char* end = nullptr;
     const double d = std::strtod(v.c_str(), &end);
     const bool number = !v.empty() && *end == '\0';
-    if (a == "--up-axis")
+    if (name == "up-axis")
     {
-      up_auto = v == "auto";
-      if (!up_auto)
-        p.up_axis = v;
+      o.up_auto = v == "auto";
+      if (!o.up_auto)
+        o.p.up_axis = v;
     }
-    else if (a == "--bag") bag_file = v;
-    else if (a == "--topic") topic = v;
-    else if (a == "--clustering") p.clustering = v;
-    else if (a == "--ground-method") p.ground_method = v;
-    else if (a == "--clusters") clusters_file = v;
+    else if (name == "bag") o.bag_file = v;
+    else if (name == "topic") o.topic = v;
+    else if (name == "format") o.format = v;
+    else if (name == "clustering") o.p.clustering = v;
+    else if (name == "ground-method") o.p.ground_method = v;
+    else if (name == "clusters") o.clusters_file = v;
+    else if (name == "transform")
+    {
+      if (!parseTransform(v, o.sensor_to_base))
+      {
+        std::cerr << "score_clouds: --transform wants x,y,z,yaw,pitch,roll (m, degrees), not '" << v << "'\n";
+        return 2;
+      }
+    }
+    else if (!floats.count(name) && !ints.count(name))
+    {
+      std::cerr << "score_clouds: unknown option " << a << " (see --help)\n";
+      return 2;
+    }
     else if (!number)
     {
       std::cerr << "score_clouds: option " << a << ": '" << v << "' is not a number\n";
       return 2;
     }
-    else if (a == "--voxel-size") p.voxel_size = static_cast<float>(d);
-    else if (a == "--max-range") p.max_range = static_cast<float>(d);
-    else if (a == "--min-range") p.min_range = static_cast<float>(d);
-    else if (a == "--cluster-tolerance") p.cluster_tolerance = static_cast<float>(d);
-    else if (a == "--fov-min") p.fov_min_deg = static_cast<float>(d);
-    else if (a == "--fov-max") p.fov_max_deg = static_cast<float>(d);
-    else if (a == "--start-score") p.start_score = static_cast<float>(d);
-    else if (a == "--lost-clouds") p.lost_clouds = static_cast<int>(d);
-    else if (a == "--ground-max-tilt") p.ground_max_tilt_deg = static_cast<float>(d);
-    else
-    {
-      std::cerr << "score_clouds: unknown option " << a << " (see --help)\n";
-      return 2;
-    }
+    else if (floats.count(name)) *floats[name] = static_cast<float>(d);
+    else *ints[name] = static_cast<int>(d);
   }
-  if (files.empty() == bag_file.empty() || (!bag_file.empty() && topic.empty()))
+  if (o.files.empty() == o.bag_file.empty() || (!o.bag_file.empty() && o.topic.empty()))
   {
-    std::cerr << "score_clouds: give PCD files, or --bag FILE --topic TOPIC\n";
+    std::cerr << "score_clouds: give cloud files, or --bag FILE --topic TOPIC\n";
     return 2;
   }
-  std::unique_ptr<CloudScorer> scorer;
-  try
+  return 0;
+}
+
+// One CSV row per cloud on stdout, one per cluster in the clusters file.
+class Reporter
+{
+public:
+  explicit Reporter(const std::string& clusters_file)
+    : cf_(clusters_file.empty() ? nullptr : std::fopen(clusters_file.c_str(), "w"))
   {
-    scorer = std::make_unique<CloudScorer>(p);
+    if (!clusters_file.empty() && !cf_)
+      throw std::runtime_error("cannot write '" + clusters_file + "'");
+    if (cf_)
+      std::fprintf(cf_, "cloud,x,y,z,top,bottom,width,extent,points,score,range,azimuth,head_ratio,likeness,tracked,hidden_below,top_cut,torso\n");
+    std::printf("stamp,detected,score,x,y,z,points\n");
   }
-  catch (const std::exception& e)
+  ~Reporter()
   {
-    std::cerr << "score_clouds: " << e.what() << "\n";
-    return 2;
+    if (cf_)
+      std::fclose(cf_);
+    std::cerr << "score_clouds: " << scored_ << " clouds, ground found in " << grounded_ << "\n";
   }
-  FILE* cf = clusters_file.empty() ? nullptr : std::fopen(clusters_file.c_str(), "w");
-  if (cf)
-    std::fprintf(cf, "cloud,x,y,z,top,bottom,width,extent,points,score\n");
-  std::printf("stamp,detected,score,x,y,z,points\n");
-  std::size_t scored = 0, grounded = 0;
-  auto report = [&](const std::string& stamp, std::size_t k, const CloudScore& r) {
-    ++scored;
-    grounded += r.ground_found ? 1 : 0;
+  void report(const std::string& stamp, std::size_t k, const CloudScore& r)
+  {
+    ++scored_;
+    grounded_ += r.ground_found ? 1 : 0;
     if (r.detected)
       std::printf("%s,1,%.6f,%.3f,%.3f,%.3f,%d\n", stamp.c_str(), r.score, r.position.x(), r.position.y(),
                   r.position.z(), r.points);
     else
       std::printf("%s,0,0,,,,0\n", stamp.c_str());
-    if (cf)
-      for (const auto& c : r.clusters)
-        std::fprintf(cf, "%zu,%.3f,%.3f,%.3f,%.2f,%.2f,%.2f,%.2f,%d,%.3f\n", k, c.centroid.x(), c.centroid.y(),
-                     c.centroid.z(), c.top, c.bottom, c.width, c.extent, c.points, c.score);
-  };
-  if (!bag_file.empty())
+    if (!cf_)
+      return;
+    for (std::size_t i = 0; i < r.clusters.size(); ++i)
+    {
+      const ClusterScore& c = r.clusters[i];
+      std::fprintf(cf_, "%zu,%.3f,%.3f,%.3f,%.2f,%.2f,%.2f,%.2f,%d,%.4f,%.2f,%.1f,%.2f,%.4f,%d,%.2f,%d,%.2f\n", k, c.centroid.x(),
+                   c.centroid.y(), c.centroid.z(), c.top, c.bottom, c.width, c.extent, c.points, c.score, c.range,
+                   c.azimuth_deg, c.head_ratio, c.likeness, static_cast<int>(i) == r.tracked ? 1 : 0, c.hidden_below, c.top_cut ? 1 : 0, c.torso);
+    }
+  }
+
+private:
+  FILE* cf_;
+  std::size_t scored_ = 0, grounded_ = 0;
+};
+
+std::vector<Eigen::Vector3f> readCloudFile(const std::string& path, const std::string& forced_format)
+{
+  const std::string format = forced_format.empty() ? cloudFormatFromName(path) : forced_format;
+  if (format == "kitti" || format == "nuscenes")
+    return readBinaryCloud(path, floatsPerPoint(format));
+  if (format != "pcd" && !format.empty())
+    throw std::invalid_argument("unknown --format '" + format + "' (pcd, kitti or nuscenes)");
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  if (pcl::io::loadPCDFile(path, cloud) < 0)
+    throw std::runtime_error("cannot read '" + path + "' as PCD");
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(cloud.size());
+  for (const auto& q : cloud)
+    points.emplace_back(q.x, q.y, q.z);
+  return points;
+}
+
+int scoreFiles(const Options& o, Reporter& out)
+{
+  CloudScorer scorer(o.p);
+  for (std::size_t k = 0; k < o.files.size(); ++k)
   {
+    std::vector<Eigen::Vector3f> points;
     try
     {
-      rosbag::Bag bag(bag_file, rosbag::bagmode::Read);
-      rosbag::View view(bag, rosbag::TopicQuery(topic));
-      std::size_t k = 0, skipped = 0;
-      for (const rosbag::MessageInstance& m : view)
-      {
-        const auto cloud = m.instantiate<sensor_msgs::PointCloud2>();
-        if (!cloud)
-          continue;
-        std::vector<Eigen::Vector3f> points;
-        try
-        {
-          points = cloudToPoints(*cloud);
-        }
-        catch (const std::invalid_argument& e)
-        {
-          std::cerr << "score_clouds: skipped a cloud: " << e.what() << "\n";
-          ++skipped;
-          continue;
-        }
-        if (up_auto)
-        {
-          const std::string axis = cloud->header.frame_id.find("optical") != std::string::npos ? "-y" : "z";
-          if (axis != p.up_axis)
-          {
-            p.up_axis = axis;
-            scorer = std::make_unique<CloudScorer>(p);
-          }
-        }
-        char stamp[64];
-        std::snprintf(stamp, sizeof(stamp), "%.9f", cloud->header.stamp.toSec());
-        report(stamp, k++, scorer->process(points));
-      }
-      if (k == 0)
-        std::cerr << "score_clouds: no sensor_msgs/PointCloud2 on " << topic << " in " << bag_file << "\n";
+      points = readCloudFile(o.files[k], o.format);
     }
-    catch (const rosbag::BagException& e)
+    catch (const std::exception& e)
     {
       std::cerr << "score_clouds: " << e.what() << "\n";
       return 2;
     }
-    if (cf)
-      std::fclose(cf);
-    std::cerr << "score_clouds: " << scored << " clouds, ground found in " << grounded << "\n";
-    return 0;
+    if (o.each)
+      scorer.reset();
+    out.report(std::to_string(k), k, scorer.process(points, o.sensor_to_base));
   }
-  for (std::size_t k = 0; k < files.size(); ++k)
-  {
-    pcl::PointCloud<pcl::PointXYZ> cloud;
-    if (pcl::io::loadPCDFile(files[k], cloud) < 0)
-    {
-      std::cerr << "score_clouds: cannot read '" << files[k] << "'\n";
-      return 2;
-    }
-    std::vector<Eigen::Vector3f> points;
-    points.reserve(cloud.size());
-    for (const auto& q : cloud)
-      points.emplace_back(q.x, q.y, q.z);
-    report(std::to_string(k), k, scorer->process(points));
-  }
-  if (cf)
-    std::fclose(cf);
-  std::cerr << "score_clouds: " << scored << " clouds, ground found in " << grounded << "\n";
   return 0;
+}
+
+int scoreBag(Options o, Reporter& out)
+{
+  auto scorer = std::make_unique<CloudScorer>(o.p);
+  rosbag::Bag bag(o.bag_file, rosbag::bagmode::Read);
+  rosbag::View view(bag, rosbag::TopicQuery(o.topic));
+  std::size_t k = 0;
+  for (const rosbag::MessageInstance& m : view)
+  {
+    const auto cloud = m.instantiate<sensor_msgs::PointCloud2>();
+    if (!cloud)
+      continue;
+    std::vector<Eigen::Vector3f> points;
+    try
+    {
+      points = cloudToPoints(*cloud);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      std::cerr << "score_clouds: skipped a cloud: " << e.what() << "\n";
+      continue;
+    }
+    if (o.up_auto)
+    {
+      const std::string axis = cloud->header.frame_id.find("optical") != std::string::npos ? "-y" : "z";
+      if (axis != o.p.up_axis)
+      {
+        o.p.up_axis = axis;
+        scorer = std::make_unique<CloudScorer>(o.p);
+      }
+    }
+    char stamp[64];
+    std::snprintf(stamp, sizeof(stamp), "%.9f", cloud->header.stamp.toSec());
+    out.report(stamp, k++, scorer->process(points, o.sensor_to_base));
+  }
+  if (k == 0)
+    std::cerr << "score_clouds: no sensor_msgs/PointCloud2 on " << o.topic << " in " << o.bag_file << "\n";
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  Options o;
+  const int status = parseArguments(argc, argv, o);
+  if (status != 0)
+    return status == 1 ? 0 : status;
+  try
+  {
+    o.p.validate();
+    Reporter out(o.clusters_file);
+    return o.bag_file.empty() ? scoreFiles(o, out) : scoreBag(o, out);
+  }
+  catch (const rosbag::BagException& e)
+  {
+    std::cerr << "score_clouds: " << e.what() << "\n";
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "score_clouds: " << e.what() << "\n";
+  }
+  return 2;
 }

@@ -11,7 +11,7 @@ struct CloudScorerParameters
 {
   // region of interest (distances from the sensor, heights above the ground)
   float min_range = 0.3f;
-  float max_range = 15.0f;
+  float max_range = 30.0f;
   float max_height = 2.5f;          ///< points higher above the ground are ignored
   float voxel_size = 0.1f;          ///< 0: no downsampling
   // ground
@@ -28,6 +28,11 @@ struct CloudScorerParameters
   /// Without a transform and without a plane: the floor is taken at this percentile of the heights
   /// along up_axis (when the sensor is then 0.3-3 m above it). 0: off.
   float ground_fallback_percentile = 1.0f;
+  /// The local ground under a fitted plane (streets are not planes): a grid of ground_cell metres
+  /// whose ground may rise or fall by at most ground_max_step from one cell to the next. 0: the
+  /// plane alone.
+  float ground_cell = 1.0f;
+  float ground_max_step = 0.2f;
   // clustering
   /// "grid": connected components of the off-ground points projected on a ground-plane grid of
   /// cluster_tolerance cells (8-neighbourhood; O(points), people are vertical); "euclidean": PCL's
@@ -46,25 +51,40 @@ struct CloudScorerParameters
   float top_min = 1.0f, top_max = 2.1f;   ///< top of the cluster above the ground
   float bottom_max = 0.4f;                ///< bottom of the cluster above the ground
   float width_min = 0.2f;                 ///< horizontal extent of the top 0.5 m (head and shoulders) ...
-  float width_max = 0.6f;                 ///< ... lies in [width_min, width_max]
+  float width_max = 0.8f;                 ///< ... lies in [width_min, width_max] (a cyclist leaning forward)
   float head_ratio_max = 0.75f;           ///< head (top 0.2 m) extent / shoulder band (0.3-0.5 m below the top) extent: a person narrows
-  float extent_max = 1.5f;                ///< horizontal extent of the whole cluster (a cyclist, a trolley)
+  float extent_max = 2.0f;                ///< horizontal extent of the whole cluster (a cyclist: 1.8 m)
   float soft = 0.3f;                      ///< metres over which a geometric feature falls to 0
   float density_reference = 2500.0f;      ///< points expected from a person at 1 m before the voxel grid (they fall
                                           ///< with range^2; 64-beam LiDAR); capped by what the voxel grid can keep
   float coverage_bin = 0.1f;              ///< vertical bins for the coverage feature (m)
-  float support_points = 40.0f;           ///< fewer points than this lower the score in proportion (a sparse
+  float support_points = 20.0f;           ///< fewer points than this lower the score in proportion (a sparse
                                           ///< cluster's shape cannot be trusted: far, or a low-reflectivity surface)
-  /// score = product of feature^(weight / 2): weight 2 = the feature's own score, 1 = its square root
+  /// likeness = product of feature^(weight / 2): weight 2 = the feature's own score, 1 = its square root
   float weight_top = 2.0f, weight_bottom = 2.0f, weight_width = 1.0f, weight_extent = 1.0f,
-        weight_density = 1.0f, weight_coverage = 0.0f, weight_head = 1.0f, weight_support = 2.0f;
-  // safety field of view (azimuth of the cluster seen from the sensor, x forward, degrees)
-  float fov_min_deg = -180.0f, fov_max_deg = 180.0f;
+        weight_density = 1.0f, weight_coverage = 0.0f, weight_head = 1.0f, weight_support = 2.0f,
+        weight_visible = 2.0f, weight_torso = 1.0f;
+  float torso_min = 0.25f;   ///< m: narrower at the torso (45-75% of the top height) is a post, not a body
+  float visible_min = 0.5f;  ///< m: a cluster seen over less height (top - bottom + line gap) is a sliver
+  /// The safety field of view, the first thing to set: tracks start only on clusters whose azimuth
+  /// (degrees, seen from the sensor, counter-clockwise from forward: the base frame's x with a
+  /// transform, else the sensor's x, or z in an optical frame) lies in [fov_min_deg, fov_max_deg].
+  /// Default: the robot's forward half.
+  float fov_min_deg = -90.0f, fov_max_deg = 90.0f;
+  /// The score is a calibrated confidence, never exactly 0 or 1: the logistic function of
+  /// calibration_offset + calibration_slope * likeness (logit clamped to +-9), fitted on the
+  /// labelled real scans (scripts/measure-real-cloud --fit): likeness 1 -> 0.92, 0.5 -> 0.37, 0 -> 0.03.
+  float calibration_offset = -3.6f, calibration_slope = 6.0f;
   // tracking
-  float start_score = 0.5f;         ///< least score that starts a track
+  float start_score = 0.6f;         ///< least (calibrated) score that starts a track: more likely a person than not
   float gate = 0.8f;                ///< m: largest distance between prediction and cluster
   int lost_clouds = 5;              ///< clouds without a match before the track is dropped
   float match_score = 0.2f;         ///< least score of a cluster that continues the track
+  /// A track is given up for a better person seen for this many clouds in a row: one in the field
+  /// of view scoring >= start_score and nearer by switch_margin, or any while the tracked cluster
+  /// scores below start_score, has left the field of view, or is not seen.
+  int switch_clouds = 3;
+  float switch_margin = 0.5f;       ///< m
 
   /// Throws std::invalid_argument naming the first bad parameter and its range.
   void validate() const;

@@ -15,6 +15,7 @@
 #include "reliability_fusion/cloud/cloud_parameters.h"
 #include "reliability_fusion/cloud/cloud_tracker.h"
 #include "reliability_fusion/cloud/person_features.h"
+#include "reliability_fusion/cloud/visibility.h"
 
 namespace reliability_fusion
 {
@@ -59,5 +60,10 @@ private:
 std::vector<Eigen::Vector3f> regionOfInterest(const std::vector<Eigen::Vector3f>& input,
                                               const Eigen::Isometry3f& to_work, const CloudScorerParameters& p,
                                               int& valid_points);
+
+/// Step 6b of process(): what the sensor could not see of each cluster (visibility.h), its person
+/// likeness and its calibrated score. `scored[i]` holds the geometry of `clusters[i]`.
+void scoreClusters(const std::vector<ClusterIndices>& clusters, const OffGroundPoints& objects, const ViewLimits& view,
+                   const GroundFrame& ground, const CloudScorerParameters& p, std::vector<ClusterScore>& scored);
 
 }  // namespace reliability_fusion

@@ -1,6 +1,7 @@
 // Tracking of the point-cloud scorer: one person, nearest neighbour within a gate around a
 // constant-velocity prediction; a new track starts on the nearest person-like cluster in the
-// safety field of view.
+// safety field of view, and a track is given up for a better person (nearer, or the track's own
+// cluster weak, outside the field of view or not seen) seen for switch_clouds clouds in a row.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +24,8 @@ public:
 
   /// One cloud's clusters (centroids in the input frame; `to_work` maps them into the work frame,
   /// whose ground plane `ground` gives the horizontal distances). Returns the index of the tracked
-  /// cluster, or -1 when the track coasts (or there is none).
+  /// cluster, or -1 when the track coasts (or there is none). A track given up for a better person
+  /// is replaced by a new one (a new id) on it.
   int update(const std::vector<ClusterScore>& clusters, const Eigen::Isometry3f& to_work, const GroundFrame& ground);
   void reset();
 
@@ -35,6 +37,9 @@ private:
   int continueTrack(const std::vector<ClusterScore>& clusters, const Eigen::Isometry3f& to_work,
                     const GroundFrame& ground);
   int startTrack(const std::vector<ClusterScore>& clusters, const Eigen::Isometry3f& to_work);
+  /// The nearest cluster in the field of view scoring >= start_score other than `tracked`, if it is
+  /// better than the tracked one (-1: none is).
+  int betterPerson(const std::vector<ClusterScore>& clusters, int tracked) const;
 
   CloudScorerParameters p_;
   bool has_track_ = false;
@@ -42,6 +47,7 @@ private:
   Eigen::Vector3f position_ = Eigen::Vector3f::Zero();  // work frame
   Eigen::Vector3f velocity_ = Eigen::Vector3f::Zero();
   int missed_ = 0;
+  int challenged_ = 0;  // clouds in a row with a better person than the tracked one
 };
 
 }  // namespace reliability_fusion

@@ -1,0 +1,406 @@
+"""The point-cloud scorer on real labelled recordings: one function per data set (scripts/measure-real-cloud).
+
+Each data-set function runs score_clouds on the set's clouds and returns a Result: the people
+(labelled pedestrians and cyclists) within the evaluation range and how many of them a cluster
+scoring >= 0.5 matched, the clusters scoring >= 0.5 that matched nobody (false positives), the
+frames whose tracked cluster (field of view: the camera's, +-fov degrees around forward) was a
+labelled person, and (score, is_person) for every cluster whose truth is known (the reliability
+table). A cluster matches a labelled 3-D box when its centroid lies within the box's footprint grown
+by MARGIN metres.
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+MARGIN = 0.3  # m around a labelled box's footprint
+FOUND = 0.5   # score of a found person
+FAR_RANGE = 25.0  # m: the far people (street pedestrians and cyclists) are counted apart
+EGO_RADIUS = 2.5  # m: nuScenes clouds hold the car's own roof and body within this of the LiDAR
+
+
+class Result:
+    def __init__(self, name):
+        self.name = name
+        self.frames = 0
+        self.people = 0          # labelled people within range (None: not labelled)
+        self.found = 0
+        self.far_people = 0      # labelled people within FAR_RANGE (None: not labelled)
+        self.far_found = 0
+        self.far_false_positives = 0
+        self.false_positives = 0  # None: the set has unlabelled people
+        self.tracked_frames = 0   # frames where the tracked-person check applies
+        self.tracked_hits = 0
+        self.scores = []          # (score, is_person)
+        self.note = ''
+
+
+def run_score_clouds(tool, args, extra):
+    with tempfile.TemporaryDirectory() as tmp:
+        clusters = os.path.join(tmp, 'clusters.csv')
+        cmd = [tool] + args + ['--clusters', clusters] + extra
+        out = subprocess.run(cmd, check=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True).stdout
+        tracks = list(csv.DictReader(out.splitlines()))
+        rows = list(csv.DictReader(open(clusters)))
+    frames = {}
+    for r in rows:
+        for k in r:
+            r[k] = float(r[k])
+        frames.setdefault(int(r['cloud']), []).append(r)
+    return tracks, [frames.get(i, []) for i in range(len(tracks))]
+
+
+def in_box(x, y, box, margin=MARGIN):
+    """box: dict with centre (x, y), l, w, yaw; is (x, y) within its footprint grown by margin?"""
+    dx, dy = x - box['x'], y - box['y']
+    c, s = math.cos(box['yaw']), math.sin(box['yaw'])
+    u, v = dx * c + dy * s, -dx * s + dy * c
+    return abs(u) <= box['l'] / 2 + margin and abs(v) <= box['w'] / 2 + margin
+
+
+def evaluate_labelled(result, clusters, people, ignore, range_limit, fov, tracked_row):
+    """One labelled frame. people / ignore: boxes in the cloud's frame with 'range' and 'azimuth'
+    (degrees from the field of view's forward axis) and 'points' (LiDAR points in the box)."""
+    result.frames += 1
+    for box in people:
+        found = any(c['score'] >= FOUND and in_box(c['x'], c['y'], box) for c in clusters)
+        if box['range'] <= range_limit and box['points'] > 0:
+            result.people += 1
+            result.found += found
+        if box['range'] <= FAR_RANGE and box['points'] > 0:
+            result.far_people += 1
+            result.far_found += found
+    for c in clusters:
+        person = any(in_box(c['x'], c['y'], b) for b in people)
+        if not person and any(in_box(c['x'], c['y'], b) for b in ignore):
+            continue
+        result.scores.append((c['score'], person, c['likeness']))
+        if c['score'] >= FOUND and not person and c['range'] <= range_limit:
+            result.false_positives += 1
+        if c['score'] >= FOUND and not person and c['range'] <= FAR_RANGE:
+            result.far_false_positives += 1
+    visible = [b for b in people if abs(b['azimuth']) <= fov and b['points'] > 0]
+    if visible or tracked_row is not None:
+        result.tracked_frames += 1
+        if tracked_row is not None and any(in_box(tracked_row['x'], tracked_row['y'], b) for b in people):
+            result.tracked_hits += 1
+
+
+def kitti(path, tool, fov, range_limit, extra):
+    """KITTI object layout: velodyne*/NAME.bin (HDL-64, float32 x y z i), label_2/NAME.txt, calib/NAME.txt
+    (3-D boxes h w l x y z ry in the rectified camera frame -> velodyne with R0_rect, Tr_velo_to_cam).
+    Frames are independent snapshots; DontCare regions and boxes of other classes are ignored when
+    a cluster falls in them; clusters outside the image are unlabelled."""
+    result = Result(os.path.basename(path.rstrip('/')))
+    bins = sorted(glob.glob(os.path.join(path, 'velodyne*', '*.bin')))
+    if not bins:
+        return None
+    tracks, frames = run_score_clouds(tool, bins + ['--each', '--fov-min', str(-fov), '--fov-max', str(fov)], extra)
+    for b, track, clusters in zip(bins, tracks, frames):
+        name = os.path.splitext(os.path.basename(b))[0]
+        R0, Tr, P2 = kitti_calib(os.path.join(path, 'calib', name + '.txt'))
+        boxes, dontcare = kitti_boxes(os.path.join(path, 'label_2', name + '.txt'), R0, Tr)
+        points = np.fromfile(b, dtype=np.float32).reshape(-1, 4)[:, :3]
+        width, height = image_size(os.path.join(path, 'image_2', name + '.png'))
+        for box in boxes:
+            box['points'] = points_in_box(points, box)
+        people = [x for x in boxes if x['cls'] in ('Pedestrian', 'Cyclist', 'Person_sitting')]
+        ignore = [x for x in boxes if x not in people and x['cls'] in ('Misc', 'DontCare')]
+        seen = []
+        for c in clusters:
+            u = project(P2, R0, Tr, (c['x'], c['y'], c['z']))
+            if u is None or not (0 <= u[0] < width and 0 <= u[1] < height):
+                continue
+            if any(d[0] <= u[0] <= d[2] and d[1] <= u[1] <= d[3] for d in dontcare) and \
+                    not any(in_box(c['x'], c['y'], p) for p in people):
+                continue
+            seen.append(c)
+        tracked = next((c for c in clusters if c['tracked'] == 1), None)
+        evaluate_labelled(result, seen, people, ignore, range_limit, fov, tracked)
+    return result
+
+
+def kitti_calib(path):
+    c = {}
+    for line in open(path):
+        if ':' in line:
+            k, v = line.split(':', 1)
+            c[k.strip()] = np.array([float(x) for x in v.split()])
+    R0 = np.eye(4)
+    R0[:3, :3] = c['R0_rect'].reshape(3, 3)
+    Tr = np.eye(4)
+    Tr[:3, :4] = c['Tr_velo_to_cam'].reshape(3, 4)
+    return R0, Tr, c['P2'].reshape(3, 4)
+
+
+def kitti_boxes(path, R0, Tr):
+    velo_from_rect = np.linalg.inv(R0 @ Tr)
+    boxes, dontcare = [], []
+    for line in open(path):
+        f = line.split()
+        if not f:
+            continue
+        if f[0] == 'DontCare':
+            dontcare.append([float(v) for v in f[4:8]])
+            continue
+        h, w, l, x, y, z, ry = map(float, f[8:15])
+        centre = velo_from_rect @ np.array([x, y - h / 2, z, 1.0])  # KITTI's y is the box bottom, down
+        boxes.append(dict(cls=f[0], x=centre[0], y=centre[1], z=centre[2], l=l, w=w, h=h, yaw=-ry - math.pi / 2,
+                          range=math.hypot(centre[0], centre[1]),
+                          azimuth=math.degrees(math.atan2(centre[1], centre[0]))))
+    return boxes, dontcare
+
+
+def project(P2, R0, Tr, xyz):
+    u = P2 @ (R0 @ Tr @ np.array([xyz[0], xyz[1], xyz[2], 1.0]))
+    return None if u[2] <= 0.1 else (u[0] / u[2], u[1] / u[2])
+
+
+def image_size(png):
+    try:
+        with open(png, 'rb') as f:
+            head = f.read(24)
+        return struct.unpack('>II', head[16:24])
+    except (OSError, struct.error):
+        return 1242, 375
+
+
+def points_in_box(points, box, margin=0.0):
+    d = points[:, :2] - np.array([box['x'], box['y']])
+    c, s = math.cos(box['yaw']), math.sin(box['yaw'])
+    u, v = d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
+    inside = (np.abs(u) <= box['l'] / 2 + margin) & (np.abs(v) <= box['w'] / 2 + margin) & \
+             (np.abs(points[:, 2] - box['z']) <= box['h'] / 2)
+    return int(inside.sum())
+
+
+def nuscenes(path, tool, fov, range_limit, extra):
+    """nuScenes keyframe: *LIDAR_TOP*.pcd.bin (32 beams, float32 x y z i ring) and
+    annotations_from_pkl.json (mmdetection3d: instances[].bbox_3d [x y z l w h yaw] in the LiDAR
+    frame, z the centre; label 7 pedestrian, 5 bicycle (with rider: a cyclist); -1 ignored). The
+    cloud is scored in the ego frame (lidar2ego) so that the field of view is about the car's
+    forward axis, the front camera's, and without the points within EGO_RADIUS (the car itself)."""
+    bins = sorted(glob.glob(os.path.join(path, '*LIDAR_TOP*.pcd.bin')))
+    ann = os.path.join(path, 'annotations_from_pkl.json')
+    if not bins or not os.path.exists(ann):
+        return None
+    result = Result(os.path.basename(path.rstrip('/')))
+    sample = json.load(open(ann))['sample']
+    T = np.array(sample['lidar_points']['lidar2ego'])
+    yaw = math.degrees(math.atan2(T[1, 0], T[0, 0]))
+    pitch = math.degrees(-math.asin(max(-1.0, min(1.0, T[2, 0]))))
+    roll = math.degrees(math.atan2(T[2, 1], T[2, 2]))
+    transform = ','.join('%.6f' % v for v in (T[0, 3], T[1, 3], T[2, 3], yaw, pitch, roll))
+    tracks, frames = run_score_clouds(
+        tool, bins[:1] + ['--transform', transform, '--fov-min', str(-fov), '--fov-max', str(fov),
+                          '--min-range', str(EGO_RADIUS)], extra)
+    people, ignore = [], []
+    for inst in sample['instances']:
+        x, y, z, l, w, h, yaw_box = inst['bbox_3d']
+        e = T @ np.array([x, y, z, 1.0])
+        box = dict(x=x, y=y, z=z, l=l, w=w, h=h, yaw=yaw_box, points=inst.get('num_lidar_pts', 1),
+                   range=math.hypot(x, y), azimuth=math.degrees(math.atan2(e[1], e[0] - T[0, 3])))
+        label = inst['bbox_label_3d']
+        (people if label in (7, 5) else ignore if label == -1 else []).append(box)
+    clusters = frames[0]
+    tracked = next((c for c in clusters if c['tracked'] == 1), None)
+    evaluate_labelled(result, clusters, people, ignore, range_limit, fov, tracked)
+    return result
+
+
+def tue(path, tool, fov, range_limit, extra):
+    """tue_people_recognition/all_five_with_points.bag: an HSR head RGB-D camera (optical frame, no
+    tf), five snapshots as one sequence; the person about 2 m in front is in every frame (no
+    labels: the people behind are not counted either way). Found / tracked: a cluster scoring >= 0.5
+    (the tracked cluster) within 1-3.5 m ahead and 0.8 m of the optical axis."""
+    bag = os.path.join(path, 'all_five_with_points.bag')
+    if not os.path.exists(bag):
+        return None
+    result = Result('tue_people_recognition')
+    result.false_positives = None
+    result.far_people = None
+    tracks, frames = run_score_clouds(
+        tool, ['--bag', bag, '--topic', '/hero/head_rgbd_sensor/depth_registered/points', '--up-axis', '-y'], extra)
+    front = lambda c: 1.0 <= c['z'] <= 3.5 and abs(c['x']) <= 0.8
+    for clusters in frames:
+        result.frames += 1
+        result.people += 1
+        result.found += any(c['score'] >= FOUND and front(c) for c in clusters)
+        result.tracked_frames += 1
+        result.tracked_hits += any(c['tracked'] == 1 and front(c) for c in clusters)
+        result.scores += [(c['score'], True, c['likeness']) for c in clusters if c['tracked'] == 1 and front(c)]
+    result.note = 'front person only'
+    return result
+
+
+def pcl_five_people(path, tool, fov, range_limit, extra):
+    """pcl_five_people/five_people.pcd: an organized Kinect cloud (optical frame) of five people walking
+    away down a corridor 1.5-4 m away; unlabelled: clusters scoring >= 0.5 are counted (up to 5
+    found), the tracked cluster must be within 1-5 m ahead."""
+    pcd = os.path.join(path, 'five_people.pcd')
+    if not os.path.exists(pcd):
+        return None
+    result = Result('pcl_five_people')
+    result.false_positives = None
+    result.far_people = None
+    tracks, frames = run_score_clouds(tool, [pcd, '--up-axis', '-y'], extra)
+    clusters = frames[0]
+    result.frames = 1
+    result.people = 5
+    ahead = [c for c in clusters if c['score'] >= FOUND and 1.0 <= c['z'] <= 5.0]
+    result.found = min(5, len(ahead))
+    result.tracked_frames = 1
+    result.tracked_hits = int(any(c['tracked'] == 1 and 1.0 <= c['z'] <= 5.0 for c in clusters))
+    result.note = 'unlabelled: clusters >= 0.5 ahead'
+    return result
+
+
+def pcl_no_people(path, tool, fov, range_limit, extra):
+    """pcl_no_people/*.pcd: three Kinect clouds of a desk scene without a person: every cluster is a
+    negative, every cluster scoring >= 0.5 a false positive, any track a miss."""
+    pcds = sorted(glob.glob(os.path.join(path, '*.pcd')))
+    if not pcds:
+        return None
+    result = Result('pcl_no_people')
+    result.people = None
+    result.far_people = None
+    tracks, frames = run_score_clouds(tool, pcds + ['--up-axis', '-y', '--each'], extra)
+    for clusters in frames:
+        result.frames += 1
+        result.false_positives += sum(c['score'] >= FOUND for c in clusters)
+        result.scores += [(c['score'], False, c['likeness']) for c in clusters]
+        if any(c['tracked'] == 1 for c in clusters):
+            result.tracked_frames += 1
+    return result
+
+
+DATA_SETS = [('kitti_object_*', kitti), ('nuscenes_sample', nuscenes), ('tue_people_recognition', tue),
+             ('pcl_five_people', pcl_five_people), ('pcl_no_people', pcl_no_people)]
+
+
+def reliability_table(scores):
+    rows = []
+    for k in range(10):
+        lo, hi = k / 10, (k + 1) / 10
+        inside = [p for s, p, _ in scores if lo <= s < hi or (k == 9 and s == 1.0)]
+        rows.append((lo, hi, len(inside), sum(inside)))
+    return rows
+
+
+def fmt(n, d):
+    return '-' if n is None or d is None else '%d/%d (%.0f%%)' % (n, d, 100.0 * n / d) if d else '0/0'
+
+
+def print_report(results, fov, range_limit):
+    print('| data set | frames | people within %g m found (score >= %.1f) | false positives per frame (%g m) | '
+          'tracked person a person (FOV +-%g deg) | labelled pedestrians and cyclists within %g m found | false positives per frame (%g m) | note |'
+          % (range_limit, FOUND, range_limit, fov, FAR_RANGE, FAR_RANGE))
+    print('|---|---|---|---|---|---|---|---|')
+    total = Result('total')
+    far_frames = 0
+    for r in results:
+        fp = '-' if r.false_positives is None else '%.2f (%d)' % (r.false_positives / max(r.frames, 1), r.false_positives)
+        far_fp = '-' if r.far_people is None else '%.2f (%d)' % (r.far_false_positives / max(r.frames, 1),
+                                                                 r.far_false_positives)
+        print('| %s | %d | %s | %s | %s | %s | %s | %s |' % (r.name, r.frames, fmt(r.found, r.people), fp,
+                                                           fmt(r.tracked_hits, r.tracked_frames),
+                                                           fmt(r.far_found, r.far_people), far_fp, r.note))
+        if r.far_people is not None:
+            total.far_false_positives += r.far_false_positives
+            far_frames += r.frames
+        total.far_people += r.far_people or 0
+        total.far_found += r.far_found if r.far_people else 0
+        total.frames += r.frames
+        total.people += r.people or 0
+        total.found += r.found if r.people else 0
+        if r.false_positives is not None:
+            total.false_positives += r.false_positives
+        total.tracked_frames += r.tracked_frames
+        total.tracked_hits += r.tracked_hits
+        total.scores += r.scores
+    fp_frames = sum(r.frames for r in results if r.false_positives is not None)
+    print('| **total** | %d | %s | %s | %s | %s | %s | |' % (total.frames, fmt(total.found, total.people),
+                                                 '%.2f (%d in %d frames)' % (total.false_positives / max(fp_frames, 1),
+                                                                            total.false_positives, fp_frames),
+                                                 fmt(total.tracked_hits, total.tracked_frames),
+                                                 fmt(total.far_found, total.far_people),
+                                                 '%.2f (%d in %d frames)' % (total.far_false_positives /
+                                                                             max(far_frames, 1),
+                                                                             total.far_false_positives, far_frames)))
+    print()
+    print('Reliability table (every cluster whose truth is known: labelled LiDAR frames, the desk clouds,')
+    print('the TUE front person):')
+    print()
+    print('| score | clusters | people | fraction people |')
+    print('|---|---|---|---|')
+    for lo, hi, n, people in reliability_table(total.scores):
+        print('| %.1f-%.1f | %d | %d | %s |' % (lo, hi, n, people, '%.2f' % (people / n) if n else '-'))
+    exact = sum(1 for s, _, _ in total.scores if s in (0.0, 1.0))
+    print()
+    print('clusters scored exactly 0 or 1: %d of %d' % (exact, len(total.scores)))
+    return total
+
+
+def fit_calibration(scores, prior=0.1):
+    """Logistic regression of is_person on the likeness (logit = offset + slope * likeness), with a
+    weak Gaussian prior (precision `prior`) on both: Newton steps."""
+    x = np.array([l for _, _, l in scores])
+    y = np.array([float(p) for _, p, _ in scores])
+    X = np.stack([np.ones_like(x), x], axis=1)
+    w = np.zeros(2)
+    for _ in range(100):
+        q = 1 / (1 + np.exp(-np.clip(X @ w, -30, 30)))
+        g = X.T @ (q - y) + prior * w
+        H = X.T @ (X * (q * (1 - q))[:, None]) + prior * np.eye(2)
+        w = w - np.linalg.solve(H, g)
+    return w
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0],
+                                 epilog='score_clouds options may follow a --, e.g. -- --max-range 25')
+    ap.add_argument('data', help='the data folder')
+    ap.add_argument('--score-clouds', required=True, help='the score_clouds executable')
+    ap.add_argument('--fov', type=float, default=45.0, help='half the field of view for the tracked person (deg)')
+    ap.add_argument('--range', type=float, default=15.0, help='people within this range are counted (m)')
+    ap.add_argument('--scores', help='also write every (data set, score, is_person) to this CSV')
+    ap.add_argument('--fit', action='store_true', help='also fit calibration_offset and calibration_slope')
+    extra = []
+    if '--' in argv:
+        argv, extra = argv[:argv.index('--')], argv[argv.index('--') + 1:]
+    a = ap.parse_args(argv)
+    a.extra = extra
+    results = []
+    for pattern, function in DATA_SETS:
+        for path in sorted(glob.glob(os.path.join(a.data, pattern))):
+            r = function(path, a.score_clouds, a.fov, a.range, a.extra)
+            if r is not None:
+                results.append(r)
+    if not results:
+        print('measure-real-cloud: no known data set in %s' % a.data, file=sys.stderr)
+        return 2
+    total = print_report(results, a.fov, a.range)
+    if a.fit:
+        offset, slope = fit_calibration(total.scores)
+        print()
+        print('fitted calibration: --calibration-offset %.2f --calibration-slope %.2f (%d clusters)' %
+              (offset, slope, len(total.scores)))
+    if a.scores:
+        with open(a.scores, 'w') as f:
+            f.write('data_set,score,person,likeness\n')
+            for r in results:
+                for s, p, l in r.scores:
+                    f.write('%s,%.4f,%d,%.6g\n' % (r.name, s, p, l))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main(sys.argv[1:]))
