@@ -28,7 +28,7 @@ rf_unit_test(test_reliability_colour visualization reliability_fusion_visualizat
 foreach(t test_person_detector test_person_tracker test_camera_scorer)
   rf_unit_test(${t} camera reliability_fusion_camera)
 endforeach()
-foreach(t test_cloud_scorer test_synthetic_scene)
+foreach(t test_cloud_scorer test_cloud_steps test_cloud_tracker test_synthetic_scene)
   rf_unit_test(${t} cloud reliability_fusion_cloud)
 endforeach()
 
