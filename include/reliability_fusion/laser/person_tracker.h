@@ -1,0 +1,131 @@
+// The laser modality's tracker. Every person candidate is tracked (gate around a
+// constant-velocity prediction, greedy nearest-neighbour association) in an odometry frame that
+// the scan matcher's estimate of the laser's own motion keeps fixed, so that furniture stays
+// still while the robot drives and a walking person moves. A track's person score combines its
+// smoothed candidate score with the distance it moved (the leg model's track weights). The
+// person reported is the nearest confirmed track in the field of view scoring at least
+// start_score; it is kept while it lives and stays in the field, and given up for a clearly
+// better track seen for switch_scans scans. Positions in and out are in the scan's frame. ROS-free.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "reliability_fusion/laser/leg_pairing.h"
+
+namespace reliability_fusion
+{
+
+struct PersonTrackerParameters
+{
+  // every candidate's track
+  float track_score = 0.2f;     ///< least candidate score that starts a track ...
+  float match_score = 0.05f;    ///< ... and that continues one
+  float gate = 0.35f;           ///< m around the prediction ...
+  float gate_growth = 0.5f;     ///< ... plus this many m per second since the track was last seen
+  float lost_time = 1.0f;       ///< s unseen before a track is dropped
+  int confirm_scans = 3;        ///< times seen before a track may be the person
+  int max_tracks = 60;          ///< the least recently seen tracks go first
+  float max_speed = 2.5f;       ///< m/s: the velocity estimate is capped
+  float velocity_smoothing = 0.3f;  ///< weight of the newest velocity measurement, (0, 1]
+  float shape_smoothing = 0.3f;     ///< weight of the newest candidate logit in the track's, (0, 1]
+  /// The motion evidence: how far each leg of the track's candidate is from every leg it had at
+  /// least motion_lag and at most motion_window seconds ago (the nearer leg counts). Furniture
+  /// whose legs pair up differently as the robot passes does not move; walking legs do.
+  float motion_window = 1.0f;
+  float motion_lag = 0.5f;
+  // the person
+  /// Least track score of the person reported. 0: the nearest confirmed track, however low its
+  /// score (a standing person and a table leg look alike: the score tells them apart as far as
+  /// the laser can, the switching prefers a clearly better track).
+  float start_score = 0.0f;
+  int switch_scans = 3;         ///< scans a better track must be seen before the person moves to it
+  float switch_margin = 0.2f;   ///< better: a score this much higher (or the person was not seen)
+  /// The field the person must be in: azimuth (x forward, degrees) and range (m).
+  float fov_min_deg = -180.0f, fov_max_deg = 180.0f, fov_range = 10.0f;
+  float score_floor = 0.01f;    ///< track scores stay in [score_floor, 1 - score_floor]
+  std::vector<float> track_weights = { 0.0f, 1.0f, 0.0f, 0.0f };  ///< LegModel::track_weights
+
+  void validate() const;
+  bool inField(const Eigen::Vector2f& p) const;
+};
+
+/// One track as the scorer reports it (scan frame).
+struct TrackState
+{
+  std::uint32_t id = 0;
+  Eigen::Vector2f position = Eigen::Vector2f::Zero();  ///< seen, or predicted
+  Eigen::Vector2f velocity = Eigen::Vector2f::Zero();  ///< m/s over the ground (the laser's motion removed)
+  int hits = 0;
+  int candidate = -1;           ///< the candidate it was matched to in this scan, else -1
+  float shape_logit = 0.0f;     ///< smoothed candidate logit
+  float moved = 0.0f;           ///< m: the motion evidence (motion_window, motion_lag)
+  float jitter = 0.0f;          ///< m: smoothed distance between the prediction and the candidate
+  float score = 0.0f;           ///< person score
+};
+
+struct TrackUpdate
+{
+  bool detected = false;        ///< the person was seen in this scan
+  int candidate = -1;           ///< the candidate that is the person
+  std::uint32_t id = 0;         ///< 0: no person
+  bool has_track = false;       ///< a person (seen, or coasting)
+  Eigen::Vector2f position = Eigen::Vector2f::Zero();  ///< the person seen, else the prediction
+  Eigen::Vector2f velocity = Eigen::Vector2f::Zero();
+  float score = 0.0f;           ///< the person's track score
+  bool switched = false;        ///< the person moved to a better track in this scan
+  bool time_jump = false;       ///< the stamp went backwards: the tracker was reset first
+  std::vector<TrackState> tracks;
+};
+
+class PersonTracker
+{
+public:
+  explicit PersonTracker(const PersonTrackerParameters& parameters);
+
+  /// One scan's candidates (only the `selected` ones are tracked) at `stamp` seconds;
+  /// `current_to_previous`: the laser's motion since the previous scan (ScanMatcher).
+  TrackUpdate update(const std::vector<PersonCandidate>& candidates, double stamp,
+                     const Eigen::Isometry2f& current_to_previous = Eigen::Isometry2f::Identity());
+  void reset();
+  const PersonTrackerParameters& parameters() const { return p_; }
+
+private:
+  struct Track
+  {
+    std::uint32_t id = 0;
+    Eigen::Vector2f position = Eigen::Vector2f::Zero(), velocity = Eigen::Vector2f::Zero();  // odometry frame
+    double seen = 0.0;
+    int hits = 0, candidate = -1;
+    float shape_logit = 0.0f, moved = 0.0f, score = 0.0f, jitter = 0.0f;
+    struct Seen
+    {
+      double stamp;
+      Eigen::Vector2f a, b;  // its legs, odometry frame
+    };
+    std::deque<Seen> history;
+  };
+
+  void associate(const std::vector<PersonCandidate>& c, double stamp);
+  void correct(Track& t, const PersonCandidate& c, double stamp);
+  void remember(Track& t, const PersonCandidate& c, double stamp);
+  void scoreTrack(Track& t, double stamp);
+  void choosePerson(TrackUpdate& u, double stamp);
+  Eigen::Vector2f inScan(const Eigen::Vector2f& world) const { return pose_.inverse() * world; }
+  Eigen::Vector2f predicted(const Track& t, double stamp) const;
+  Track* find(std::uint32_t id);
+
+  PersonTrackerParameters p_;
+  std::vector<Track> tracks_;
+  std::uint32_t next_id_ = 1, person_ = 0, challenger_ = 0;
+  int challenger_scans_ = 0;
+  Eigen::Isometry2f pose_ = Eigen::Isometry2f::Identity();  // the laser in the odometry frame
+  double last_stamp_ = 0.0;
+  bool has_stamp_ = false;
+};
+
+}  // namespace reliability_fusion

@@ -1,0 +1,218 @@
+// The tracker on candidates the test places: confirmation, constant velocity through an
+// occlusion, the gate, giving up a wrong track for a better one, the field of view, the laser's
+// own motion, stamps that go backwards.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "reliability_fusion/laser/person_tracker.h"
+#include "reliability_fusion/laser/segment_features.h"
+
+using namespace reliability_fusion;
+
+namespace
+{
+PersonCandidate person(float x, float y, float score)
+{
+  PersonCandidate c;
+  c.position = c.foot_a = c.foot_b = Eigen::Vector2f(x, y);  // both legs in one segment
+  c.score = score;
+  c.selected = true;
+  return c;
+}
+
+PersonTrackerParameters calibrated()
+{
+  PersonTrackerParameters p;
+  p.track_weights = defaultLegModel().track_weights;
+  return p;
+}
+
+constexpr double kDt = 0.1;  // a 10 Hz laser
+}  // namespace
+
+TEST(PersonTracker, AWalkingPersonIsConfirmedAndKeepsItsId)
+{
+  PersonTracker t(calibrated());
+  std::uint32_t id = 0;
+  for (int k = 0; k < 20; ++k)
+  {
+    const TrackUpdate u = t.update({ person(4.0f - 0.1f * k, 0.5f, 0.9f) }, k * kDt);  // 1 m/s towards the laser
+    if (k < 2)
+    {
+      EXPECT_FALSE(u.has_track) << "confirmed after confirm_scans (3) scans";
+      continue;
+    }
+    ASSERT_TRUE(u.detected) << k;
+    EXPECT_EQ(u.candidate, 0);
+    if (k == 2)
+      id = u.id;
+    EXPECT_EQ(u.id, id);
+    EXPECT_NEAR(u.position.x(), 4.0f - 0.1f * k, 1e-5f);
+    if (k >= 10)
+    {
+      EXPECT_NEAR(u.velocity.x(), -1.0f, 0.05f);
+      EXPECT_NEAR(u.velocity.y(), 0.0f, 0.05f);
+      ASSERT_EQ(u.tracks.size(), 1u);
+      EXPECT_NEAR(u.tracks[0].moved, 0.5f, 0.01f) << "from where it was motion_lag (0.5 s) ago";
+      EXPECT_GT(u.score, 0.8f) << "leg-like and walking";
+      EXPECT_LE(u.score, 0.99f) << "never certain";
+    }
+  }
+}
+
+TEST(PersonTracker, ItCoastsThroughAnOcclusionOnItsVelocity)
+{
+  PersonTracker t(calibrated());
+  std::uint32_t id = 0;
+  for (int k = 0; k < 10; ++k)
+    id = t.update({ person(1.0f, -2.0f + 0.12f * k, 0.9f) }, k * kDt).id;  // 1.2 m/s across
+  for (int k = 10; k < 14; ++k)
+  {
+    const TrackUpdate u = t.update({}, k * kDt);  // hidden behind a pillar for 0.4 s
+    EXPECT_FALSE(u.detected);
+    ASSERT_TRUE(u.has_track);
+    EXPECT_EQ(u.id, id);
+    EXPECT_NEAR(u.position.y(), -2.0f + 0.12f * k, 0.08f) << "the prediction";
+  }
+  const TrackUpdate back = t.update({ person(1.0f, -2.0f + 0.12f * 14, 0.9f) }, 14 * kDt);
+  EXPECT_TRUE(back.detected);
+  EXPECT_EQ(back.id, id) << "the same person";
+  // gone for longer than lost_time (1 s): dropped
+  for (int k = 15; k < 27; ++k)
+    t.update({}, k * kDt);
+  EXPECT_FALSE(t.update({}, 27 * kDt).has_track);
+}
+
+TEST(PersonTracker, TheGateKeepsAJumpFromBeingThePerson)
+{
+  PersonTracker t(calibrated());
+  std::uint32_t id = 0;
+  for (int k = 0; k < 5; ++k)
+    id = t.update({ person(2.0f, 0.0f, 0.9f) }, k * kDt).id;
+  const TrackUpdate u = t.update({ person(2.0f, 1.0f, 0.9f) }, 5 * kDt);  // 1 m aside in 0.1 s
+  EXPECT_EQ(u.id, id);
+  EXPECT_FALSE(u.detected) << "not the person's candidate";
+  EXPECT_EQ(u.tracks.size(), 2u) << "a new track";
+}
+
+TEST(PersonTracker, ItGivesUpAWrongTrackForABetterOne)
+{
+  PersonTracker t(calibrated());
+  // a table leg 1 m away is the nearest candidate, then someone walks in 3 m away
+  std::uint32_t table = 0;
+  int switched_at = -1;
+  for (int k = 0; k < 30; ++k)
+  {
+    std::vector<PersonCandidate> c = { person(1.0f, 0.0f, 0.8f) };
+    if (k >= 5)
+      c.push_back(person(3.0f, -1.5f + 0.12f * (k - 5), 0.9f));
+    const TrackUpdate u = t.update(c, k * kDt);
+    if (k == 4)
+    {
+      ASSERT_TRUE(u.detected);
+      table = u.id;
+      EXPECT_LT(u.score, 0.2f) << "still: unlikely a person";
+    }
+    if (u.switched)
+    {
+      EXPECT_EQ(switched_at, -1) << "once";
+      switched_at = k;
+      EXPECT_NE(u.id, table);
+      EXPECT_EQ(u.candidate, 1);
+    }
+  }
+  // confirmed at k = 7, better by switch_margin as soon as it moves, then switch_scans (3) scans
+  EXPECT_GE(switched_at, 8);
+  EXPECT_LE(switched_at, 16);
+}
+
+TEST(PersonTracker, OnlyPeopleInTheFieldOfViewAreReported)
+{
+  PersonTrackerParameters p = calibrated();
+  p.fov_min_deg = -30.0f;
+  p.fov_max_deg = 30.0f;
+  p.fov_range = 5.0f;
+  PersonTracker t(p);
+  for (int k = 0; k < 5; ++k)
+  {
+    const TrackUpdate u = t.update({ person(0.0f, 2.0f, 0.9f), person(6.0f, 0.0f, 0.9f) }, k * kDt);
+    EXPECT_FALSE(u.has_track) << "one at 90 degrees, one beyond 5 m";
+    EXPECT_EQ(u.tracks.size(), 2u) << "both tracked all the same";
+  }
+  // someone walks out of the field: dropped as the person at once
+  PersonTracker w(p);
+  bool left = false;
+  for (int k = 0; k < 20; ++k)
+  {
+    const float y = 0.15f * k;  // at x = 2: leaves the field at y = 1.15
+    const TrackUpdate u = w.update({ person(2.0f, y, 0.9f) }, k * kDt);
+    if (k >= 3 && y < 1.1f)
+    {
+      EXPECT_TRUE(u.detected) << k;
+    }
+    if (y > 1.2f)
+    {
+      EXPECT_FALSE(u.has_track) << k;
+      left = true;
+    }
+  }
+  EXPECT_TRUE(left);
+}
+
+TEST(PersonTracker, FurnitureSeenFromADrivingRobotStandsStill)
+{
+  // The robot drives at 0.8 m/s towards a chair 4 m ahead: in the laser's frame the chair comes
+  // 0.08 m nearer every scan. With the laser's motion the track stays put and scores low;
+  // without it the chair seems to walk.
+  const Eigen::Isometry2f step(Eigen::Translation2f(0.08f, 0.0f));  // current -> previous
+  PersonTracker with(calibrated()), without(calibrated());
+  TrackUpdate a, b;
+  for (int k = 0; k < 20; ++k)
+  {
+    const std::vector<PersonCandidate> c = { person(4.0f - 0.08f * k, 0.2f, 0.9f) };
+    a = with.update(c, k * kDt, step);
+    b = without.update(c, k * kDt);
+  }
+  ASSERT_TRUE(a.detected && b.detected);
+  EXPECT_LT(a.tracks[0].moved, 0.02f);
+  EXPECT_NEAR(b.tracks[0].moved, 0.4f, 0.1f);
+  EXPECT_LT(a.score, 0.3f);
+  EXPECT_GT(b.score, 0.6f);
+  EXPECT_NEAR(a.position.x(), 4.0f - 0.08f * 19, 1e-4f) << "positions stay in the scan's frame";
+  EXPECT_NEAR(a.velocity.norm(), 0.0f, 0.05f);
+}
+
+TEST(PersonTracker, StampsGoingBackwardsResetIt)
+{
+  PersonTracker t(calibrated());
+  for (int k = 0; k < 5; ++k)
+    t.update({ person(2.0f, 0.0f, 0.9f) }, 100.0 + k * kDt);
+  const TrackUpdate u = t.update({ person(2.0f, 0.0f, 0.9f) }, 50.0);
+  EXPECT_TRUE(u.time_jump);
+  EXPECT_FALSE(u.has_track) << "a fresh start";
+  EXPECT_EQ(u.tracks.size(), 1u);
+}
+
+TEST(PersonTracker, BadParametersAreNamed)
+{
+  PersonTrackerParameters p;
+  p.gate = 0.0f;
+  EXPECT_THROW(PersonTracker{ p }, std::invalid_argument);
+  p = PersonTrackerParameters();
+  p.fov_min_deg = 10.0f;
+  p.fov_max_deg = 0.0f;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = PersonTrackerParameters();
+  p.track_weights.pop_back();
+  try
+  {
+    p.validate();
+    ADD_FAILURE();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("track_weights"), std::string::npos);
+  }
+}
