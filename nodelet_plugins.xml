@@ -11,6 +11,10 @@
          base_class_type="nodelet::Nodelet">
     <description>Scores the tracked person in LiDAR or depth clouds: PointCloud2 in, ModalityScore and target out.</description>
   </class>
+  <class name="reliability_fusion/LaserScorerNodelet" type="reliability_fusion::LaserScorerNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Scores the tracked person in a 2-D laser's legs: LaserScan in, ModalityScore and target out.</description>
+  </class>
   <class name="reliability_fusion/ReliabilityMarkersNodelet" type="reliability_fusion::ReliabilityMarkersNodelet"
          base_class_type="nodelet::Nodelet">
     <description>FusedScore to rviz markers: the person coloured by reliability, a label, one marker per modality.</description>

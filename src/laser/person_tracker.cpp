@@ -141,10 +141,11 @@ void PersonTracker::scoreTrack(Track& t, double stamp)
   t.score = 1.0f / (1.0f + std::exp(-z));
 }
 
-// Greedy nearest-neighbour association of tracks and candidates within the gates.
+// Greedy nearest-neighbour association of tracks and candidates within the gates, confirmed
+// tracks first (a new track on one leg must not take a person's candidate from its track).
 void PersonTracker::associate(const std::vector<PersonCandidate>& c, double stamp)
 {
-  std::vector<std::tuple<float, std::size_t, std::size_t>> pairs;
+  std::vector<std::tuple<int, float, std::size_t, std::size_t>> pairs;
   for (std::size_t i = 0; i < tracks_.size(); ++i)
   {
     tracks_[i].candidate = -1;
@@ -156,12 +157,12 @@ void PersonTracker::associate(const std::vector<PersonCandidate>& c, double stam
         continue;
       const float d = (pose_ * c[j].position - prediction).norm();
       if (d <= gate)
-        pairs.emplace_back(d, i, j);
+        pairs.emplace_back(tracks_[i].hits >= p_.confirm_scans ? 0 : 1, d, i, j);
     }
   }
   std::sort(pairs.begin(), pairs.end());
   std::vector<char> used(c.size(), 0);
-  for (const auto& [d, i, j] : pairs)
+  for (const auto& [tentative, d, i, j] : pairs)
   {
     if (tracks_[i].candidate >= 0 || used[j])
       continue;
