@@ -59,7 +59,8 @@ LaserScore LaserScorer::process(const PlanarScan& scan)
     legs.push_back(leg);
     r.leg_probability.push_back(1.0f / (1.0f + std::exp(-leg.logit)));
   }
-  r.people = pairLegs(legs, parameters_.model, parameters_.pairing);
+  r.people = parameters_.pairing.method == "grid" ? pairLegs(legs, parameters_.model, parameters_.pairing)
+                                                 : pairLegsNaive(legs, parameters_.model, parameters_.pairing);
   if (parameters_.ego_motion)
   {
     std::vector<Eigen::Vector2f> points;

@@ -18,6 +18,8 @@ void PairingParameters::validate() const
     throw std::invalid_argument(parameterError("max_pair_distance", max_pair_distance, "in (0, 2] m"));
   if (!(score_floor > 0.0f && score_floor < 0.5f))
     throw std::invalid_argument(parameterError("score_floor", score_floor, "in (0, 0.5)"));
+  if (method != "grid" && method != "all_pairs")
+    throw std::invalid_argument(parameterError("pairing", "'" + method + "'", "'grid' or 'all_pairs'"));
 }
 
 namespace

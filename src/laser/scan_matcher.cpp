@@ -41,10 +41,10 @@ void ScanMatcher::buildGrid()
     lo = lo.cwiseMin(q);
     hi = hi.cwiseMax(q);
   }
-  cell_ = p_.max_distance;
+  cell_ = std::min(p_.max_distance, 0.15f);  // the search reaches over ceil(gate / cell) cells
   origin_ = lo;
-  nx_ = std::min(2000, static_cast<int>((hi.x() - lo.x()) / cell_) + 1);
-  ny_ = std::min(2000, static_cast<int>((hi.y() - lo.y()) / cell_) + 1);
+  nx_ = std::min(4000, static_cast<int>((hi.x() - lo.x()) / cell_) + 1);
+  ny_ = std::min(4000, static_cast<int>((hi.y() - lo.y()) / cell_) + 1);
   head_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), -1);
   next_.assign(previous_.size(), -1);
   for (std::size_t i = 0; i < previous_.size(); ++i)
@@ -61,10 +61,11 @@ int ScanMatcher::nearest(const Eigen::Vector2f& q, float max_distance) const
 {
   const int cx = static_cast<int>(std::floor((q.x() - origin_.x()) / cell_));
   const int cy = static_cast<int>(std::floor((q.y() - origin_.y()) / cell_));
+  const int reach = static_cast<int>(std::ceil(max_distance / cell_));
   int best = -1;
   float best_d2 = max_distance * max_distance;
-  for (int y = std::max(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y)
-    for (int x = std::max(0, cx - 1); x <= std::min(nx_ - 1, cx + 1); ++x)
+  for (int y = std::max(0, cy - reach); y <= std::min(ny_ - 1, cy + reach); ++y)
+    for (int x = std::max(0, cx - reach); x <= std::min(nx_ - 1, cx + reach); ++x)
       for (int i = head_[static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x)];
            i >= 0; i = next_[static_cast<std::size_t>(i)])
       {
@@ -131,9 +132,9 @@ ScanMotion ScanMatcher::match(const std::vector<Eigen::Vector2f>& points, const 
     if (m.valid)
       m.current_to_previous = t;
   }
-  // the next scan is matched against up to four times as many of these points
+  // the next scan is matched against up to twice as many of these points
   previous_.clear();
-  const std::size_t keep = std::max<std::size_t>(1, points.size() / (4 * static_cast<std::size_t>(p_.max_points)));
+  const std::size_t keep = std::max<std::size_t>(1, points.size() / (2 * static_cast<std::size_t>(p_.max_points)));
   for (std::size_t i = 0; i < points.size(); i += keep)
     previous_.push_back(points[i]);
   if (!previous_.empty())

@@ -59,6 +59,7 @@ LaserScorerParameters readLaserScorerParameters(const ros::NodeHandle& pnh)
   readParameter(pnh, "leg_min", p.pairing.leg_min, "a number");
   readParameter(pnh, "max_pair_distance", p.pairing.max_pair_distance, "a number");
   readParameter(pnh, "score_floor", p.pairing.score_floor, "a number");
+  readParameter(pnh, "pairing", p.pairing.method, "'grid' or 'all_pairs'");
   PersonTrackerParameters& t = p.tracker;
   readParameter(pnh, "track_score", t.track_score, "a number");
   readParameter(pnh, "match_score", t.match_score, "a number");

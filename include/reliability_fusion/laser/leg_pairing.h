@@ -4,6 +4,7 @@
 // share no segment are the people of the scan. ROS-free.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -19,6 +20,9 @@ struct PairingParameters
   float max_pair_distance = 0.8f;  ///< m between the centroids of two legs of one person
   /// Scores are kept in [score_floor, 1 - score_floor]: a calibrated probability, never certain.
   float score_floor = 0.01f;
+  /// "grid" (legs in a grid, linear) or "all_pairs" (every pair of segments scored: the
+  /// benchmark's baseline). The same result.
+  std::string method = "grid";
 
   void validate() const;
 };
