@@ -46,7 +46,6 @@ install(TARGETS reliability_fusion_laser reliability_fusion_laser_ros
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS laser_scorer_node score_scans RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(PROGRAMS scripts/measure-laser scripts/calibrate-laser DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
 # ---- Tests -------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
