@@ -26,8 +26,8 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES reliability_fusion_core reliability_fusion_io reliability_fusion_simulation
             reliability_fusion_evaluation reliability_fusion_visualization reliability_fusion_camera
-            reliability_fusion_cloud reliability_fusion_ros reliability_fusion_camera_ros
-            reliability_fusion_cloud_ros
+            reliability_fusion_cloud reliability_fusion_laser reliability_fusion_ros reliability_fusion_camera_ros
+            reliability_fusion_cloud_ros reliability_fusion_laser_ros
   CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs diagnostic_updater dynamic_reconfigure tf2_ros
                  message_runtime
   DEPENDS EIGEN3)
@@ -99,6 +99,21 @@ target_compile_definitions(reliability_fusion_cloud PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(reliability_fusion_cloud ${PCL_LIBRARIES})
 target_compile_options(reliability_fusion_cloud PRIVATE ${RF_WARNINGS})
 
+# ---- laser scorer: standard library and Eigen only ------------------------------------------------
+add_library(reliability_fusion_laser
+  src/laser/planar_scan.cpp
+  src/laser/scan_segmentation.cpp
+  src/laser/segment_features.cpp
+  src/laser/leg_model.cpp
+  src/laser/leg_pairing.cpp
+  src/laser/scan_matcher.cpp
+  src/laser/person_tracker.cpp
+  src/laser/laser_scorer.cpp
+  src/laser/synthetic_scan.cpp)
+target_include_directories(reliability_fusion_laser SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
+target_link_libraries(reliability_fusion_laser reliability_fusion_io)
+target_compile_options(reliability_fusion_laser PRIVATE ${RF_WARNINGS})
+
 # ---- ROS: wrappers, conversions, nodelets, nodes -------------------------------------------------
 add_library(reliability_fusion_ros src/ros/parameters.cpp src/ros/fusion_conversions.cpp src/ros/fusion_ros.cpp
   src/ros/markers.cpp)
@@ -119,20 +134,26 @@ target_link_libraries(reliability_fusion_cloud_ros reliability_fusion_cloud reli
   ${catkin_LIBRARIES})
 target_compile_options(reliability_fusion_cloud_ros PRIVATE ${RF_WARNINGS})
 
+add_library(reliability_fusion_laser_ros src/ros/laser_scorer_ros.cpp)
+add_dependencies(reliability_fusion_laser_ros ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(reliability_fusion_laser_ros reliability_fusion_laser reliability_fusion_ros ${catkin_LIBRARIES})
+target_compile_options(reliability_fusion_laser_ros PRIVATE ${RF_WARNINGS})
+
 add_library(reliability_fusion_nodelets src/nodelets/fusion_nodelet.cpp src/nodelets/camera_scorer_nodelet.cpp
-  src/nodelets/cloud_scorer_nodelet.cpp src/nodelets/reliability_markers_nodelet.cpp
-  src/nodelets/score_simulator_nodelet.cpp)
+  src/nodelets/cloud_scorer_nodelet.cpp src/nodelets/laser_scorer_nodelet.cpp
+  src/nodelets/reliability_markers_nodelet.cpp src/nodelets/score_simulator_nodelet.cpp)
 target_link_libraries(reliability_fusion_nodelets reliability_fusion_ros reliability_fusion_camera_ros
-  reliability_fusion_cloud_ros reliability_fusion_evaluation ${catkin_LIBRARIES})
+  reliability_fusion_cloud_ros reliability_fusion_laser_ros reliability_fusion_evaluation ${catkin_LIBRARIES})
 target_compile_options(reliability_fusion_nodelets PRIVATE ${RF_WARNINGS})
 
-foreach(n fusion camera_scorer cloud_scorer)
+foreach(n fusion camera_scorer cloud_scorer laser_scorer)
   add_executable(${n}_node src/nodes/${n}_node.cpp)
   target_compile_options(${n}_node PRIVATE ${RF_WARNINGS})
 endforeach()
 target_link_libraries(fusion_node reliability_fusion_ros ${catkin_LIBRARIES})
 target_link_libraries(camera_scorer_node reliability_fusion_camera_ros ${catkin_LIBRARIES})
 target_link_libraries(cloud_scorer_node reliability_fusion_cloud_ros ${catkin_LIBRARIES})
+target_link_libraries(laser_scorer_node reliability_fusion_laser_ros ${catkin_LIBRARIES})
 add_executable(pipeline_manager src/nodes/pipeline_manager_node.cpp)
 target_link_libraries(pipeline_manager reliability_fusion_ros ${catkin_LIBRARIES})
 target_compile_options(pipeline_manager PRIVATE ${RF_WARNINGS})
@@ -148,10 +169,12 @@ add_executable(score_clouds src/tools/score_clouds_main.cpp)
 target_include_directories(score_clouds SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(score_clouds reliability_fusion_cloud reliability_fusion_cloud_ros ${PCL_LIBRARIES}
   ${catkin_LIBRARIES})
+add_executable(score_scans src/tools/score_scans_main.cpp)
+target_link_libraries(score_scans reliability_fusion_laser_ros ${catkin_LIBRARIES})
 add_executable(make_demo_bag src/tools/make_demo_bag_main.cpp)
 target_link_libraries(make_demo_bag reliability_fusion_cloud_ros reliability_fusion_io ${catkin_LIBRARIES}
   ${OpenCV_LIBS})
-foreach(t replay evaluate score_video score_clouds make_demo_bag)
+foreach(t replay evaluate score_video score_clouds score_scans make_demo_bag)
   target_compile_options(${t} PRIVATE ${RF_WARNINGS})
   add_dependencies(${t} ${PROJECT_NAME}_generate_messages_cpp)
 endforeach()
@@ -164,19 +187,22 @@ add_executable(cloud_benchmark bench/cloud_benchmark.cpp)
 target_link_libraries(cloud_benchmark reliability_fusion_cloud)
 add_executable(camera_benchmark bench/camera_benchmark.cpp)
 target_link_libraries(camera_benchmark reliability_fusion_camera)
-foreach(t fusion_benchmark cloud_benchmark camera_benchmark)
+add_executable(laser_benchmark bench/laser_benchmark.cpp)
+target_link_libraries(laser_benchmark reliability_fusion_laser)
+foreach(t fusion_benchmark cloud_benchmark camera_benchmark laser_benchmark)
   target_compile_options(${t} PRIVATE ${RF_WARNINGS})
 endforeach()
 
 # ---- Install ------------------------------------------------------------------------------------
 install(TARGETS reliability_fusion_core reliability_fusion_io reliability_fusion_simulation
   reliability_fusion_evaluation reliability_fusion_visualization reliability_fusion_camera reliability_fusion_cloud
-  reliability_fusion_ros reliability_fusion_camera_ros reliability_fusion_cloud_ros reliability_fusion_nodelets
+  reliability_fusion_laser reliability_fusion_ros reliability_fusion_camera_ros reliability_fusion_cloud_ros
+  reliability_fusion_laser_ros reliability_fusion_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS replay score_video score_clouds make_demo_bag evaluate fusion_node camera_scorer_node
-  cloud_scorer_node pipeline_manager RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS replay score_video score_clouds score_scans make_demo_bag evaluate fusion_node camera_scorer_node
+  cloud_scorer_node laser_scorer_node pipeline_manager RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 catkin_install_python(PROGRAMS scripts/record_fused.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -32,6 +32,23 @@ foreach(t test_cloud_scorer test_cloud_steps test_cloud_tracker test_synthetic_s
   rf_unit_test(${t} cloud reliability_fusion_cloud)
 endforeach()
 
+foreach(t test_planar_scan test_scan_segmentation test_segment_features test_leg_model test_leg_pairing
+          test_scan_matcher test_person_tracker test_laser_scorer test_synthetic_scan)
+  catkin_add_gtest(laser_${t} test/unit/laser/${t}.cpp)
+  target_link_libraries(laser_${t} reliability_fusion_laser gtest_main)
+  target_compile_options(laser_${t} PRIVATE ${RF_WARNINGS})
+  target_compile_definitions(laser_${t} PRIVATE
+    LASER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data/laser"
+    LASER_MODEL_YAML="${CMAKE_CURRENT_SOURCE_DIR}/config/laser_model.yaml")
+endforeach()
+
+# The offline tool on bags the test writes (rosbag C++ API, no master).
+catkin_add_gtest(test_score_scans test/ros/test_score_scans.cpp)
+target_link_libraries(test_score_scans reliability_fusion_laser ${catkin_LIBRARIES})
+add_dependencies(test_score_scans score_scans)
+target_compile_options(test_score_scans PRIVATE ${RF_WARNINGS})
+target_compile_definitions(test_score_scans PRIVATE SCORE_SCANS_EXECUTABLE="$<TARGET_FILE:score_scans>")
+
 # rf_rostest(NAME LAUNCH LIBRARY...): test/ros/NAME.cpp run by test/ros/LAUNCH.
 function(rf_rostest name launch)
   add_rostest_gtest(${name} test/ros/${launch} test/ros/${name}.cpp)
@@ -54,3 +71,5 @@ rf_rostest(test_cloud_scorer_interfaces cloud_scorer.test reliability_fusion_clo
 add_dependencies(test_cloud_scorer_interfaces cloud_scorer_node)
 rf_rostest(test_crash_isolation crash_isolation.test reliability_fusion_cloud_ros)
 add_dependencies(test_crash_isolation pipeline_manager)
+rf_rostest(test_laser_scorer_interfaces laser_scorer.test reliability_fusion_laser)
+add_dependencies(test_laser_scorer_interfaces laser_scorer_node)

@@ -4,7 +4,8 @@
 // `nodelet load TYPE MANAGER` loaders can add more nodelets (e.g. a camera driver, for zero copy).
 //
 //   ~nodelets: [{name: /camera/scorer, type: reliability_fusion/CameraScorerNodelet,
-//                remap: {image: /camera/image_raw}}, ...]
+//                remap: {image: /camera/image_raw}, enabled: true}, ...]
+// (`enabled: false` leaves an entry out, so that a launch file can switch nodelets with its args).
 // A remap's names are resolved in the nodelet's namespace, as a loader's <remap> would be. Each
 // nodelet reads its parameters from its own name's namespace. Publishes its process id as ~pid.
 #include <unistd.h>
@@ -48,6 +49,9 @@ std::vector<Entry> readNodelets(const ros::NodeHandle& pnh)
     if (item.getType() != XmlRpc::XmlRpcValue::TypeStruct)
       throw std::invalid_argument(reliability_fusion::parameterError("~nodelets", reliability_fusion::describe(item),
                                                                      "a list of {name, type, remap}"));
+    if (item.hasMember("enabled") && item["enabled"].getType() == XmlRpc::XmlRpcValue::TypeBoolean &&
+        !static_cast<bool>(item["enabled"]))
+      continue;  // checked first: a nodelet switched off may have empty remaps
     Entry e;
     e.name = ros::names::resolve(member(item, "name"));
     e.type = member(item, "type");
@@ -60,7 +64,7 @@ std::vector<Entry> readNodelets(const ros::NodeHandle& pnh)
       const std::string ns = ros::names::parentNamespace(e.name);
       for (auto it = remap.begin(); it != remap.end(); ++it)
       {
-        if (it->second.getType() != XmlRpc::XmlRpcValue::TypeString)
+        if (it->second.getType() != XmlRpc::XmlRpcValue::TypeString || static_cast<std::string>(it->second).empty())
           throw std::invalid_argument(reliability_fusion::parameterError(
               "~nodelets[" + std::to_string(i) + "].remap." + it->first, reliability_fusion::describe(it->second),
               "a topic name"));
