@@ -76,8 +76,12 @@ add_library(reliability_fusion_camera
   src/camera/person_detector.cpp
   src/camera/person_tracker.cpp
   src/camera/camera_scorer.cpp
+  src/camera/ssd_detector.cpp
   src/camera/score_video.cpp
   src/core/fusion_parameters.cpp)
+# where scripts/install-deps puts the models: the workspace's models/ folder
+get_filename_component(RF_MODEL_DIR "${CATKIN_DEVEL_PREFIX}/../models" ABSOLUTE)
+target_compile_definitions(reliability_fusion_camera PRIVATE RF_MODEL_DIR="${RF_MODEL_DIR}")
 target_include_directories(reliability_fusion_camera SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(reliability_fusion_camera ${OpenCV_LIBS})
 target_compile_options(reliability_fusion_camera PRIVATE ${RF_WARNINGS} -Wno-deprecated-copy)
@@ -192,7 +196,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_replay replay)
   target_compile_definitions(test_replay PRIVATE
     REPLAY_EXECUTABLE="$<TARGET_FILE:replay>" TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
-  foreach(t test_person_detector test_person_tracker test_camera_scorer)
+  foreach(t test_person_detector test_ssd_detector test_person_tracker test_camera_scorer)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} reliability_fusion_camera)
   endforeach()
@@ -204,7 +208,8 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${t} reliability_fusion_cloud)
   endforeach()
   foreach(t test_windowed_statistics test_fusion_parameters test_fusion_core test_position_fusion test_replay
-            test_person_detector test_person_tracker test_camera_scorer test_cloud_scorer test_synthetic_scene)
+            test_person_detector test_ssd_detector test_person_tracker test_camera_scorer test_cloud_scorer
+            test_synthetic_scene)
     target_compile_options(${t} PRIVATE ${RF_WARNINGS})
     target_link_libraries(${t} gtest_main)
   endforeach()

@@ -1,7 +1,9 @@
 // Camera scorer vs plain full-frame HOG (OpenCV's sample settings) on the same frames of
 // vtest.avi, both on one core (cv::setNumThreads(1)), measured in the same run.
-// Prints frames per second, the speed-up, and how often the scorer finds the person that
-// full-frame HOG + the same tracker follows. Run: scripts/bench
+// Prints frames per second, the speed-up (the ratio to full-frame HOG), and how often the scorer
+// finds the person that full-frame HOG + the same tracker follows; also the full-frame SSD pass
+// run on every frame, which the scorer runs only on its periodic full scans. Run: scripts/bench
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -71,9 +73,26 @@ int main(int argc, char** argv)
               static_cast<std::size_t>(std::count_if(baseline.begin(), baseline.end(),
                                                      [](const TrackUpdate& u) { return u.detected; })),
               frames.size(), "-");
-  const char* configurations[] = { "hog", "hog,upperbody,face", "hog,hog_daimler,upperbody,face" };
-  for (const std::string detectors : configurations)
+  // The full-frame SSD pass alone, every frame (what a detector without the tracker would cost).
   {
+    SsdDetector ssd{ SsdParameters() };
+    t0 = clock::now();
+    std::size_t found = 0;
+    for (const auto& frame : frames)
+    {
+      const auto d = ssd.detect(frame, cv::Rect());
+      found += std::any_of(d.begin(), d.end(), [](const Detection& x) { return x.score >= 0.5; }) ? 1 : 0;
+    }
+    const double s = std::chrono::duration<double>(clock::now() - t0).count();
+    std::printf("%-34s %10.1f %10.1f %8.2fx %7zu/%-4zu %14s   %zu windows a frame\n", "full-frame SSD, every frame",
+                1e3 * s / frames.size(), frames.size() / s, baseline_s / s, found, frames.size(), "-",
+                ssdWindows(frames[0].size(), SsdParameters().tiles).size());
+  }
+  const std::string configurations[] = { std::string(kDefaultDetectors) + " (default)", "ssd,hog", "hog",
+                                          "hog,upperbody,face" };
+  for (const std::string& configuration : configurations)
+  {
+    const std::string detectors = configuration.substr(0, configuration.find(' '));
     p.detectors = detectors;
     CameraScorer scorer(p);
     std::vector<CameraScore> scores;
@@ -97,7 +116,7 @@ int main(int argc, char** argv)
     char agreement[64];
     std::snprintf(agreement, sizeof(agreement), "%zu/%zu (%.1f%%)", both, reference,
                   reference ? 100.0 * both / reference : 0.0);
-    std::printf("%-34s %10.1f %10.1f %8.1fx %7zu/%-4zu %14s   full scans %llu\n", ("scorer " + detectors).c_str(),
+    std::printf("%-34s %10.1f %10.1f %8.1fx %7zu/%-4zu %14s   full scans %llu\n", ("scorer " + configuration).c_str(),
                 1e3 * s / frames.size(), frames.size() / s, baseline_s / s, detected, frames.size(), agreement,
                 static_cast<unsigned long long>(scorer.fullScans()));
   }

@@ -6,6 +6,7 @@
 #include <map>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -41,13 +42,20 @@ TEST(CameraScorer, TracksAPersonAcrossConsecutiveRealFrames)
     EXPECT_LE(s.score, 1.0);
     if (i % 10 == 0)
     {
-      // a person is where the scorer says: full-frame HOG (independent) finds a box there
+      // a person is where the scorer says: HOG (independent) finds a box there, run on the
+      // region around the tracked box enlarged so that a far person fills its 64x128 window
+      const cv::Rect2d grown(s.box.x - s.box.width, s.box.y - s.box.height / 2, 3 * s.box.width, 2 * s.box.height);
+      const cv::Rect crop = cv::Rect(grown) & cv::Rect(0, 0, frame.cols, frame.rows);
+      const double k = std::max(1.0, 200.0 / s.box.height);
+      cv::Mat region;
+      cv::resize(frame(crop), region, cv::Size(), k, k, cv::INTER_LINEAR);
       std::vector<cv::Rect> found;
-      hog.detectMultiScale(frame, found, 0, cv::Size(8, 8), cv::Size(), 1.05, 2, false);
+      hog.detectMultiScale(region, found, 0, cv::Size(8, 8), cv::Size(), 1.05, 2, false);
       ++checked;
       for (const auto& r : found)
       {
-        if (iou(cv::Rect2d(r), s.box) > 0.3)
+        const cv::Rect2d back(crop.x + r.x / k, crop.y + r.y / k, r.width / k, r.height / k);
+        if (iou(back, s.box) > 0.3)
         {
           ++agree;
           break;
@@ -63,6 +71,49 @@ TEST(CameraScorer, TracksAPersonAcrossConsecutiveRealFrames)
   EXPECT_LE(frames_per_id.size(), 3u);
   EXPECT_GE(agree, checked - 1) << agree << " of " << checked;
   EXPECT_LT(scorer.fullScans(), static_cast<std::uint64_t>(n / 2)) << "the region search should do most frames";
+}
+
+TEST(CameraScorer, TheWholeFramePassIsSeparableAndBoxesStayInTheImage)
+{
+  cv::VideoCapture video(kVideo);
+  cv::Mat frame;
+  for (int i = 0; i <= 30; ++i)
+    video.read(frame);
+  ASSERT_FALSE(frame.empty());
+  CameraScorerParameters p;
+  EXPECT_EQ(p.detectors, std::string(kDefaultDetectors));
+  CameraScorer scorer(p);
+  // the first frame has no track: a full scan, whose detections are the separable pass's
+  const std::vector<Detection> full = scorer.fullFrameDetections(frame);
+  const CameraScore s = scorer.process(frame);
+  EXPECT_TRUE(s.full_scan);
+  ASSERT_EQ(s.detections.size(), full.size());
+  for (std::size_t i = 0; i < full.size(); ++i)
+  {
+    EXPECT_NEAR(iou(s.detections[i].box, full[i].box), 1.0, 1e-9);
+    EXPECT_DOUBLE_EQ(s.detections[i].score, full[i].score);
+  }
+  ASSERT_TRUE(s.detected) << "vtest.avi frame 30 shows walking people";
+  EXPECT_GT(s.score, 0.5);
+  EXPECT_LE(s.score, kMaxDetectionScore);
+  // a person's box from a cascade extended past the image is clipped to the image
+  CameraScorerParameters c;
+  c.detectors = "ssd,upperbody,face";
+  CameraScorer with_cascades(c);
+  cv::Mat bottom_cut = frame(cv::Rect(0, 0, frame.cols, frame.rows / 2)).clone();
+  for (const cv::Mat* img : { &frame, &bottom_cut })
+  {
+    for (const auto& d : with_cascades.memberDetections(*img))
+    {
+      EXPECT_GE(d.box.x, 0.0) << d.source;
+      EXPECT_GE(d.box.y, 0.0) << d.source;
+      EXPECT_LE(d.box.x + d.box.width, img->cols + 1e-9) << d.source;
+      EXPECT_LE(d.box.y + d.box.height, img->rows + 1e-9) << d.source;
+      EXPECT_GE(d.score, kMinDetectionScore);
+      EXPECT_LE(d.score, kMaxDetectionScore);
+    }
+  }
+  EXPECT_TRUE(scorer.fullFrameDetections(cv::Mat()).empty());
 }
 
 TEST(CameraScorer, BlankAndNoiseImagesGiveNoConfidentPerson)
@@ -190,9 +241,13 @@ TEST(CameraScorer, ParametersAreValidated)
   expectError([](CameraScorerParameters& p) { p.dnn.person_class = -6; }, "dnn_class");
   expectError([](CameraScorerParameters& p) { p.dnn.scale = 0; }, "dnn_scale");
   expectError([](CameraScorerParameters& p) { p.face.min_size = 1; }, "face_min_size");
+  expectError([](CameraScorerParameters& p) { p.ssd.region_size = 8; }, "ssd_region_size");
+  expectError([](CameraScorerParameters& p) { p.ssd.confidence_floor = -1; }, "ssd_floor");
+  expectError([](CameraScorerParameters& p) { p.detectors = "ssd,sift"; }, "detectors");
   CameraScorerParameters p;
   EXPECT_NO_THROW(p.validate());
-  EXPECT_EQ(p.detectors, "hog,upperbody,face");
+  EXPECT_EQ(p.detectors, "ssd");
+  EXPECT_EQ(p.max_width, 1920);
   p.detectors = "dnn";
   p.dnn.model = "/nonexistent.onnx";
   EXPECT_THROW(CameraScorer bad(p), std::invalid_argument);

@@ -260,7 +260,8 @@ TEST(CameraScorerInterfaces, BadParametersRefuseToLoad)
   ros::ServiceClient load = h->nh.serviceClient<nodelet::NodeletLoad>("/manager/load_nodelet");
   ASSERT_TRUE(load.waitForExistence(ros::Duration(10.0)));
   const std::vector<std::pair<std::string, std::string>> cases{
-    { "detectors", "hog,sift" }, { "full_scan_every", "0" }, { "max_width", "10" }, { "dnn_model", "/nonexistent.onnx" } };
+    { "detectors", "hog,sift" }, { "full_scan_every", "0" }, { "max_width", "10" }, { "dnn_model", "/nonexistent.onnx" },
+    { "ssd_model", "/nonexistent/frozen_inference_graph.pb" } };
   int k = 0;
   for (const auto& c : cases)
   {

@@ -44,6 +44,18 @@ TEST(PersonDetector, LogisticIsMonotoneAndCentredOnTheOffset)
   }
 }
 
+TEST(PersonDetector, CalibratedScoresNeverReachZeroOrOne)
+{
+  EXPECT_DOUBLE_EQ(calibratedScore(0.5, 3.0, 0.5), 0.5);
+  EXPECT_DOUBLE_EQ(calibratedScore(1.0, 2.0, 0.0), logisticScore(1.0, 2.0, 0.0));
+  // a saturated logistic (exactly 1.0 or 0.0 in double) stays inside the limits
+  EXPECT_EQ(logisticScore(100.0, 3.0, 0.5), 1.0);
+  EXPECT_DOUBLE_EQ(calibratedScore(100.0, 3.0, 0.5), kMaxDetectionScore);
+  EXPECT_DOUBLE_EQ(calibratedScore(-100.0, 3.0, 0.5), kMinDetectionScore);
+  EXPECT_GT(kMinDetectionScore, 0.0);
+  EXPECT_LT(kMaxDetectionScore, 1.0);
+}
+
 TEST(PersonDetector, IouByHand)
 {
   EXPECT_DOUBLE_EQ(iou(cv::Rect2d(0, 0, 10, 10), cv::Rect2d(5, 0, 10, 10)), 50.0 / 150.0);
@@ -67,14 +79,15 @@ TEST(PersonDetector, HogFindsPeopleInARealFrame)
 {
   const cv::Mat frame = vtestFrame(100);
   ASSERT_FALSE(frame.empty()) << kVideo << " missing: scripts/install-deps installs opencv-doc";
-  HogDetector hog{ HogParameters() };
+  const HogParameters hp;
+  HogDetector hog(hp);
   const auto d = hog.detect(frame, cv::Rect());
   ASSERT_GE(d.size(), 1u);
   for (const auto& x : d)
   {
-    EXPECT_GE(x.score, 0.0);
-    EXPECT_LE(x.score, 1.0);
-    EXPECT_DOUBLE_EQ(x.score, logisticScore(x.raw, 3.0, 0.5));
+    EXPECT_GE(x.score, kMinDetectionScore);
+    EXPECT_LE(x.score, kMaxDetectionScore);
+    EXPECT_DOUBLE_EQ(x.score, calibratedScore(x.raw, hp.gain, hp.offset));
     EXPECT_GT(x.box.height, x.box.width);  // people are upright
   }
   // the same person found in a region around it, in full-image coordinates
@@ -97,7 +110,8 @@ TEST(PersonDetector, NoPersonInBlankOrNoiseImages)
   HogDetector hog{ HogParameters() };
   HogParameters dp;
   dp.daimler = true;
-  dp.offset = 1.0;
+  dp.gain = 2.04;
+  dp.offset = 2.49;
   HogDetector daimler(dp);
   CascadeDetector upper{ CascadeParameters() };
   for (const cv::Mat* img : { &blank, &noise })

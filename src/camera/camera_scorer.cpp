@@ -16,7 +16,10 @@ namespace reliability_fusion
 CameraScorerParameters::CameraScorerParameters()
 {
   hog_daimler.daimler = true;
-  hog_daimler.offset = 1.0;  // Daimler margins run higher than the default detector's
+  // Daimler margins run higher than the default detector's and mean less: fitted on the labelled
+  // images (scripts/measure-real --fit: 319 whole-frame detections, 18 people)
+  hog_daimler.gain = 2.04;
+  hog_daimler.offset = 2.49;
   face.name = "face";
   face.file = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
   face.min_size = 20;
@@ -52,14 +55,14 @@ void CameraScorerParameters::validate() const
   if (members.empty())
   {
     throw std::invalid_argument(parameterError("detectors", "'" + detectors + "'",
-                                               "a comma-separated list of hog, hog_daimler, upperbody, face, dnn"));
+                                               "a comma-separated list of ssd, hog, hog_daimler, upperbody, face, dnn"));
   }
   for (const auto& m : members)
   {
-    if (m != "hog" && m != "hog_daimler" && m != "upperbody" && m != "face" && m != "dnn")
+    if (m != "ssd" && m != "hog" && m != "hog_daimler" && m != "upperbody" && m != "face" && m != "dnn")
     {
       throw std::invalid_argument(parameterError("detectors", "'" + detectors + "'",
-                                                 "a comma-separated list of hog, hog_daimler, upperbody, face, dnn"));
+                                                 "a comma-separated list of ssd, hog, hog_daimler, upperbody, face, dnn"));
     }
   }
   if (max_width != 0 && max_width < 64)
@@ -117,6 +120,7 @@ void CameraScorerParameters::validate() const
                                                std::to_string(dnn.input_height), "integers >= 1 (dnn_width, dnn_height)"));
   if (!(dnn.confidence_floor >= 0.0 && dnn.confidence_floor <= 1.0))
     throw std::invalid_argument(parameterError("dnn_confidence_floor", dnn.confidence_floor, "in [0, 1]"));
+  ssd.validate();
 }
 
 cv::Mat imageToBgr(const std::string& encoding, int width, int height, std::size_t step, const std::uint8_t* data,
@@ -217,7 +221,9 @@ CameraScorer::CameraScorer(const CameraScorerParameters& parameters)
   parameters_.validate();
   for (const auto& m : splitList(parameters_.detectors))
   {
-    if (m == "hog")
+    if (m == "ssd")
+      ensemble_.add(std::make_unique<SsdDetector>(parameters_.ssd));
+    else if (m == "hog")
       ensemble_.add(std::make_unique<HogDetector>(parameters_.hog));
     else if (m == "hog_daimler")
     {
@@ -246,6 +252,70 @@ void CameraScorer::reset()
   since_full_scan_ = 0;
 }
 
+double CameraScorer::detectionScale(const cv::Mat& image) const
+{
+  return parameters_.max_width > 0 && image.cols > parameters_.max_width ? double(parameters_.max_width) / image.cols
+                                                                           : 1.0;
+}
+
+cv::Mat CameraScorer::downscale(const cv::Mat& image, double scale) const
+{
+  if (scale >= 1.0)
+    return image;
+  cv::Mat small;
+  cv::resize(image, small, cv::Size(), scale, scale, cv::INTER_AREA);
+  return small;
+}
+
+namespace
+{
+cv::Rect2d scaled(const cv::Rect2d& r, double k)
+{
+  return { r.x * k, r.y * k, r.width * k, r.height * k };
+}
+}  // namespace
+
+std::vector<Detection> CameraScorer::fullFrameDetections(const cv::Mat& image)
+{
+  if (image.empty())
+    return {};
+  const double scale = detectionScale(image);
+  std::vector<Detection> d = ensemble_.detect(downscale(image, scale), cv::Rect());
+  for (auto& x : d)
+    x.box = scaled(x.box, 1.0 / scale);
+  return d;
+}
+
+std::vector<Detection> CameraScorer::memberDetections(const cv::Mat& image)
+{
+  if (image.empty())
+    return {};
+  const double scale = detectionScale(image);
+  std::vector<Detection> d = ensemble_.detectEach(downscale(image, scale), cv::Rect());
+  for (auto& x : d)
+    x.box = scaled(x.box, 1.0 / scale);
+  return d;
+}
+
+std::vector<Detection> CameraScorer::regionDetections(const cv::Mat& small, const cv::Rect2d& p, bool* left_frame)
+{
+  // The search region: the predicted box grown by roi_margin on each side, at least what the
+  // members need.
+  double w = p.width * (1.0 + 2.0 * parameters_.roi_margin);
+  double h = p.height * (1.0 + 2.0 * parameters_.roi_margin);
+  w = std::max(w, 1.25 * min_size_.width);
+  h = std::max(h, 1.25 * min_size_.height);
+  const cv::Point2d c(p.x + p.width / 2.0, p.y + p.height / 2.0);
+  const cv::Rect full(0, 0, small.cols, small.rows);
+  const cv::Rect roi = cv::Rect(cvFloor(c.x - w / 2), cvFloor(c.y - h / 2), cvCeil(w), cvCeil(h)) & full;
+  *left_frame = roi.area() == 0;
+  if (*left_frame)
+    return {};
+  // A miss in the region: the tracker coasts on its prediction; the whole frame is scanned at the
+  // next periodic scan, or as soon as the track is lost.
+  return ensemble_.detect(small, roi, p.height < parameters_.close_height * small.rows);
+}
+
 CameraScore CameraScorer::process(const cv::Mat& image, const std::optional<cv::Point2d>& target)
 {
   CameraScore result;
@@ -254,40 +324,24 @@ CameraScore CameraScorer::process(const cv::Mat& image, const std::optional<cv::
   {
     return result;
   }
-  const double scale =
-      parameters_.max_width > 0 && image.cols > parameters_.max_width ? double(parameters_.max_width) / image.cols : 1.0;
-  cv::Mat small;
-  if (scale < 1.0)
-    cv::resize(image, small, cv::Size(), scale, scale, cv::INTER_AREA);
-  else
-    small = image;
+  const double scale = detectionScale(image);
+  const cv::Mat small = downscale(image, scale);
   std::optional<cv::Point2d> small_target;
   if (target)
     small_target = cv::Point2d(target->x * scale, target->y * scale);
 
-  const cv::Rect full(0, 0, small.cols, small.rows);
   const auto prediction = tracker_.predicted();
   bool full_scan = !prediction || since_full_scan_ + 1 >= parameters_.full_scan_every;
   std::vector<Detection> detections;
   if (!full_scan)
   {
-    const cv::Rect2d& p = *prediction;
-    double w = p.width * (1.0 + 2.0 * parameters_.roi_margin);
-    double h = p.height * (1.0 + 2.0 * parameters_.roi_margin);
-    w = std::max(w, 1.25 * min_size_.width);
-    h = std::max(h, 1.25 * min_size_.height);
-    const cv::Point2d c(p.x + p.width / 2.0, p.y + p.height / 2.0);
-    const cv::Rect roi = cv::Rect(cvFloor(c.x - w / 2), cvFloor(c.y - h / 2), cvCeil(w), cvCeil(h)) & full;
-    if (roi.area() == 0)
-      full_scan = true;  // the prediction has left the frame
-    else
-      detections = ensemble_.detect(small, roi, p.height < parameters_.close_height * small.rows);
-    // A miss in the region: the tracker coasts on its prediction; the whole frame is scanned
-    // at the next periodic scan, or as soon as the track is lost.
+    bool left_frame = false;
+    detections = regionDetections(small, *prediction, &left_frame);
+    full_scan = left_frame;  // the prediction has left the frame
   }
   if (full_scan)
   {
-    detections = ensemble_.detect(small, full);
+    detections = ensemble_.detect(small, cv::Rect());  // = fullFrameDetections at the detection scale
     since_full_scan_ = 0;
     ++full_scans_;
   }
@@ -297,15 +351,15 @@ CameraScore CameraScorer::process(const cv::Mat& image, const std::optional<cv::
   }
   const TrackUpdate u = tracker_.update(detections, small_target, small.size());
   const double inv = 1.0 / scale;
-  auto up = [inv](cv::Rect2d r) { return cv::Rect2d(r.x * inv, r.y * inv, r.width * inv, r.height * inv); };
   result.detected = u.detected;
   result.score = u.detected ? u.score : 0.0;
   result.track_id = u.track_id;
-  result.box = up(u.box);
+  // the tracked box stays inside the image, also while coasting
+  result.box = scaled(u.box & cv::Rect2d(0, 0, small.cols, small.rows), inv);
   result.full_scan = full_scan;
   for (auto& d : detections)
   {
-    d.box = up(d.box);
+    d.box = scaled(d.box, inv);
     result.detections.push_back(d);
   }
   return result;

@@ -15,6 +15,11 @@ double logisticScore(double raw, double gain, double offset)
   return 1.0 / (1.0 + std::exp(-gain * (raw - offset)));
 }
 
+double calibratedScore(double raw, double gain, double offset)
+{
+  return std::min(kMaxDetectionScore, std::max(kMinDetectionScore, logisticScore(raw, gain, offset)));
+}
+
 double iou(const cv::Rect2d& a, const cv::Rect2d& b)
 {
   const double inter = (a & b).area();
@@ -73,7 +78,7 @@ std::vector<Detection> HogDetector::detect(const cv::Mat& image, const cv::Rect&
     r.y += r.height * 0.07 + roi.y;
     r.height *= 0.8;
     const double margin = i < weights.size() ? weights[i] : 0.0;
-    out.push_back({ r, logisticScore(margin, parameters_.gain, parameters_.offset), margin, name() });
+    out.push_back({ r, calibratedScore(margin, parameters_.gain, parameters_.offset), margin, name() });
   }
   return out;
 }
@@ -131,7 +136,7 @@ std::vector<Detection> CascadeDetector::detect(const cv::Mat& image, const cv::R
     r.y = roi.y + u.y;
     r.height = u.height * parameters_.body_height_ratio;
     const double n = i < neighbours.size() ? neighbours[i] : parameters_.min_neighbors;
-    out.push_back({ r, logisticScore(n, parameters_.gain, parameters_.offset), n, name() });
+    out.push_back({ r, calibratedScore(n, parameters_.gain, parameters_.offset), n, name() });
   }
   return out;
 }
@@ -203,7 +208,7 @@ std::vector<Detection> DnnDetector::detect(const cv::Mat& image, const cv::Rect&
       const double sx = pixels ? static_cast<double>(roi.width) / parameters_.input_width : roi.width;
       const double sy = pixels ? static_cast<double>(roi.height) / parameters_.input_height : roi.height;
       cv::Rect2d box((cx - w / 2) * sx + roi.x, (cy - h / 2) * sy + roi.y, w * sx, h * sy);
-      out.push_back({ box, std::min(1.0, p), p, name() });
+      out.push_back({ box, std::min(kMaxDetectionScore, std::max(kMinDetectionScore, p)), p, name() });
     }
   }
   return nonMaximumSuppression(out, 0.45);
@@ -216,8 +221,10 @@ std::vector<Detection> nonMaximumSuppression(std::vector<Detection> detections, 
   detections.erase(std::remove_if(detections.begin(), detections.end(),
                                   [](const Detection& d) { return !std::isfinite(d.score) || d.box.area() <= 0; }),
                    detections.end());
-  std::stable_sort(detections.begin(), detections.end(),
-                   [](const Detection& a, const Detection& b) { return a.score > b.score; });
+  // Highest score first; equal scores (the calibration's limits) by the member's own confidence.
+  std::stable_sort(detections.begin(), detections.end(), [](const Detection& a, const Detection& b) {
+    return a.score > b.score || (a.score == b.score && a.source == b.source && a.raw > b.raw);
+  });
   std::vector<Detection> kept;
   for (const auto& d : detections)
   {
@@ -239,6 +246,17 @@ std::vector<Detection> nonMaximumSuppression(std::vector<Detection> detections, 
   return kept;
 }
 
+namespace
+{
+/// Boxes never run past the image (an extended body estimate keeps its visible part).
+void clipToImage(std::vector<Detection>& detections, const cv::Size& size)
+{
+  const cv::Rect2d image(0, 0, size.width, size.height);
+  for (auto& d : detections)
+    d.box &= image;
+}
+}  // namespace
+
 std::vector<Detection> EnsembleDetector::detect(const cv::Mat& image, const cv::Rect& roi, bool far_only)
 {
   std::vector<Detection> all;
@@ -249,7 +267,20 @@ std::vector<Detection> EnsembleDetector::detect(const cv::Mat& image, const cv::
     std::vector<Detection> d = m->detect(image, roi);
     all.insert(all.end(), d.begin(), d.end());
   }
+  clipToImage(all, image.size());
   return nonMaximumSuppression(std::move(all), nms_iou_);
+}
+
+std::vector<Detection> EnsembleDetector::detectEach(const cv::Mat& image, const cv::Rect& roi)
+{
+  std::vector<Detection> all;
+  for (auto& m : members_)
+  {
+    std::vector<Detection> d = m->detect(image, roi);
+    all.insert(all.end(), d.begin(), d.end());
+  }
+  clipToImage(all, image.size());
+  return all;
 }
 
 }  // namespace reliability_fusion

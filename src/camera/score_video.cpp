@@ -19,8 +19,9 @@ std::string scoreVideoUsage()
          "as consecutive frames, and writes one CSV row per frame on stdout:\n"
          "  frame,detected,score,x,y,width,height   (the tracked person; box in input pixels)\n"
          "options (the CameraScorerNodelet parameters):\n"
-         "  --detectors LIST      comma-separated: hog, hog_daimler, upperbody, face, dnn (default hog,upperbody,face)\n"
-         "  --max-width PX        downscale wider frames before detection, 0 = never (800)\n"
+         "  --detectors LIST      comma-separated: ssd, hog, hog_daimler, upperbody, face, dnn (default " +
+         std::string(kDefaultDetectors) + ")\n"
+         "  --max-width PX        downscale wider frames before detection, 0 = never (1920)\n"
          "  --full-scan-every N   scan the whole frame every N frames and when there is no track (15)\n"
          "  --roi-margin F        search region = predicted box grown by F on each side (0.5)\n"
          "  --lost-frames N       frames without a match before the track is dropped (10)\n"
@@ -29,8 +30,17 @@ std::string scoreVideoUsage()
          "  --hog-gain G --hog-offset O        logistic of the HOG SVM margin (3, 0.5)\n"
          "  --dnn-model F --dnn-config F --dnn-width W --dnn-height H --dnn-class C\n"
          "  --dnn-scale S --dnn-floor P --dnn-multiply-objectness 0|1   a user-supplied OpenCV DNN person detector\n"
+         "  --ssd-model F --ssd-config F    the SSD graph and its text graph (default: the workspace's models/)\n"
+         "  --ssd-width W --ssd-height H    whole-frame input (300x300); --ssd-keep-aspect 0|1 (0)\n"
+         "  --ssd-tiles 0|1 --ssd-region-size PX --ssd-floor P --ssd-nms-iou F --ssd-gain G --ssd-offset O\n"
+         "                        (1, 160, 0.3, 0.5, fitted)\n"
+         "  --nms-iou F           the ensemble's merge of its members' boxes (0.4)\n"
+         "  --hog-daimler-gain G --hog-daimler-offset O --upperbody-gain G --upperbody-offset O\n"
+         "  --face-gain G --face-offset O   the other members' calibration\n"
          "  --frames N            stop after N frames\n"
          "  --detections FILE     also write every merged detection: frame,source,score,raw,x,y,width,height\n"
+         "  --members FILE        also write each member's own whole-frame detections, not merged (calibration):\n"
+         "                        frame,source,score,raw,x,y,width,height\n"
          "  --each                score each image on its own (a fresh tracker per image: snapshots, not a sequence)\n"
          "  --help\n";
 }
@@ -58,7 +68,6 @@ ScoreVideoOptions parseScoreVideoArguments(const std::vector<std::string>& args)
 {
   ScoreVideoOptions o;
   CameraScorerParameters& p = o.scorer;
-  p.detectors = "hog,upperbody,face";
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
@@ -97,6 +106,25 @@ ScoreVideoOptions parseScoreVideoArguments(const std::vector<std::string>& args)
     else if (a == "--dnn-scale") p.dnn.scale = num(a, v);
     else if (a == "--dnn-floor") p.dnn.confidence_floor = num(a, v);
     else if (a == "--dnn-multiply-objectness") p.dnn.multiply_objectness = num(a, v) != 0.0;
+    else if (a == "--ssd-model") p.ssd.model = v;
+    else if (a == "--ssd-config") p.ssd.config = v;
+    else if (a == "--ssd-width") p.ssd.input_width = integer(a, v);
+    else if (a == "--ssd-height") p.ssd.input_height = integer(a, v);
+    else if (a == "--ssd-keep-aspect") p.ssd.keep_aspect = num(a, v) != 0.0;
+    else if (a == "--ssd-tiles") p.ssd.tiles = num(a, v) != 0.0;
+    else if (a == "--ssd-region-size") p.ssd.region_size = integer(a, v);
+    else if (a == "--ssd-floor") p.ssd.confidence_floor = num(a, v);
+    else if (a == "--ssd-nms-iou") p.ssd.nms_iou = num(a, v);
+    else if (a == "--nms-iou") p.nms_iou = num(a, v);
+    else if (a == "--ssd-gain") p.ssd.gain = num(a, v);
+    else if (a == "--ssd-offset") p.ssd.offset = num(a, v);
+    else if (a == "--hog-daimler-gain") p.hog_daimler.gain = num(a, v);
+    else if (a == "--hog-daimler-offset") p.hog_daimler.offset = num(a, v);
+    else if (a == "--upperbody-gain") p.upperbody.gain = num(a, v);
+    else if (a == "--upperbody-offset") p.upperbody.offset = num(a, v);
+    else if (a == "--face-gain") p.face.gain = num(a, v);
+    else if (a == "--face-offset") p.face.offset = num(a, v);
+    else if (a == "--members") o.members = v;
     else if (a == "--frames") o.max_frames = integer(a, v);
     else if (a == "--detections") o.detections = v;
     else throw std::invalid_argument("unknown option " + a + " (see --help)");
@@ -155,6 +183,17 @@ int scoreVideoMain(const std::vector<std::string>& args, std::ostream& out, std:
     }
     detections << "frame,source,score,raw,x,y,width,height\n";
   }
+  std::ofstream members;
+  if (!o.members.empty())
+  {
+    members.open(o.members);
+    if (!members)
+    {
+      err << "score_video: cannot write '" << o.members << "'\n";
+      return 2;
+    }
+    members << "frame,source,score,raw,x,y,width,height\n";
+  }
   out << "frame,detected,score,x,y,width,height\n";
   char line[256];
   for (long frame = 0; o.max_frames < 0 || frame < o.max_frames; ++frame)
@@ -178,6 +217,15 @@ int scoreVideoMain(const std::vector<std::string>& args, std::ostream& out, std:
     }
     if (o.each)
       scorer->reset();
+    if (members.is_open())
+    {
+      for (const auto& d : scorer->memberDetections(image))
+      {
+        std::snprintf(line, sizeof(line), "%ld,%s,%.6f,%.4f,%.1f,%.1f,%.1f,%.1f\n", frame, d.source.c_str(), d.score,
+                      d.raw, d.box.x, d.box.y, d.box.width, d.box.height);
+        members << line;
+      }
+    }
     const CameraScore s = scorer->process(image);
     if (detections.is_open())
     {

@@ -36,7 +36,7 @@ void CameraScorerRos::initialize()
   readParameter(pnh_, "modality", modality_, "a non-empty string");
   if (modality_.empty())
     throw std::invalid_argument(parameterError("~modality", "''", "a non-empty string"));
-  readParameter(pnh_, "detectors", p.detectors, "a comma-separated list of hog, hog_daimler, upperbody, face, dnn");
+  readParameter(pnh_, "detectors", p.detectors, "a comma-separated list of ssd, hog, hog_daimler, upperbody, face, dnn");
   readParameter(pnh_, "max_width", p.max_width, "an integer: 0 or >= 64");
   readParameter(pnh_, "full_scan_every", p.full_scan_every, "an integer >= 1");
   readParameter(pnh_, "roi_margin", p.roi_margin, "a number in [0, 5]");
@@ -62,6 +62,20 @@ void CameraScorerRos::initialize()
   readParameter(pnh_, "dnn_floor", p.dnn.confidence_floor, "a number in [0, 1]");
   readParameter(pnh_, "dnn_swap_rb", p.dnn.swap_rb, "true or false");
   readParameter(pnh_, "dnn_multiply_objectness", p.dnn.multiply_objectness, "true or false");
+  readParameter(pnh_, "hog_daimler_gain", p.hog_daimler.gain, "a number > 0");
+  readParameter(pnh_, "hog_daimler_offset", p.hog_daimler.offset, "a number");
+  readParameter(pnh_, "ssd_model", p.ssd.model, "a path");
+  readParameter(pnh_, "ssd_config", p.ssd.config, "a path");
+  readParameter(pnh_, "ssd_width", p.ssd.input_width, "an integer in [32, 2048]");
+  readParameter(pnh_, "ssd_height", p.ssd.input_height, "an integer in [32, 2048]");
+  readParameter(pnh_, "ssd_keep_aspect", p.ssd.keep_aspect, "true or false");
+  readParameter(pnh_, "ssd_tiles", p.ssd.tiles, "true or false");
+  readParameter(pnh_, "ssd_region_size", p.ssd.region_size, "an integer in [32, 2048]");
+  readParameter(pnh_, "ssd_floor", p.ssd.confidence_floor, "a number in [0, 1)");
+  readParameter(pnh_, "ssd_nms_iou", p.ssd.nms_iou, "a number in (0, 1]");
+  readParameter(pnh_, "ssd_class", p.ssd.person_class, "an integer >= 0");
+  readParameter(pnh_, "ssd_gain", p.ssd.gain, "a number > 0");
+  readParameter(pnh_, "ssd_offset", p.ssd.offset, "a number");
   readParameter(pnh_, "target_timeout", target_timeout_, "a number > 0");
   readParameter(pnh_, "queue_size", queue_size_, "an integer in [1, 1000]");
   if (queue_size_ < 1 || queue_size_ > 1000)

@@ -12,15 +12,24 @@
 
 #include "reliability_fusion/camera/person_detector.h"
 #include "reliability_fusion/camera/person_tracker.h"
+#include "reliability_fusion/camera/ssd_detector.h"
 
 namespace reliability_fusion
 {
 
+/// The default ensemble (issue 11: chosen on labelled photos and street images, see
+/// scripts/measure-real).
+constexpr const char* kDefaultDetectors = "ssd";
+
 struct CameraScorerParameters
 {
-  /// Ensemble members, comma-separated, from: hog, hog_daimler, upperbody, face, dnn.
-  std::string detectors = "hog,upperbody,face";
-  int max_width = 800;            ///< frames wider than this are downscaled before detection (0: never)
+  /// Ensemble members, comma-separated, from: ssd, hog, hog_daimler, upperbody, face, dnn.
+  std::string detectors = kDefaultDetectors;
+  /// Frames wider than this are downscaled before detection (0: never). The SSD resizes each of its
+  /// windows to its input anyway, and sees people better in the full-resolution frame (tiles of a
+  /// downscaled KITTI frame gave 2 false positives); HOG and the cascades cost ~ the pixel count:
+  /// lower it for ensembles with them on large frames.
+  int max_width = 1920;
   int full_scan_every = 15;       ///< scan the whole frame every N frames (and whenever there is no track)
   double roi_margin = 0.5;        ///< search region = predicted box grown by this fraction on each side
   double close_height = 0.4;      ///< a tracked box at least this fraction of the frame height is close:
@@ -31,6 +40,7 @@ struct CameraScorerParameters
   CascadeParameters upperbody;
   CascadeParameters face;         ///< frontal face cascade, box extended to a body
   DnnParameters dnn;
+  SsdParameters ssd;
   TrackerParameters tracker;
 
   CameraScorerParameters();
@@ -65,12 +75,21 @@ public:
   /// tracked by another sensor projects into this image (pixels), if known.
   CameraScore process(const cv::Mat& image, const std::optional<cv::Point2d>& target = {});
 
+  /// The whole-frame pass alone (every member on the whole frame, downscaled to max_width; boxes
+  /// in input-image pixels), without touching the tracker: the periodic scan for new people.
+  std::vector<Detection> fullFrameDetections(const cv::Mat& image);
+  /// Each member's own whole-frame detections, not merged (input-image pixels): for calibration.
+  std::vector<Detection> memberDetections(const cv::Mat& image);
+
   void reset();
   const CameraScorerParameters& parameters() const { return parameters_; }
   std::uint64_t frames() const { return frames_; }
   std::uint64_t fullScans() const { return full_scans_; }
 
 private:
+  double detectionScale(const cv::Mat& image) const;
+  cv::Mat downscale(const cv::Mat& image, double scale) const;
+  std::vector<Detection> regionDetections(const cv::Mat& small, const cv::Rect2d& prediction, bool* left_frame);
   CameraScorerParameters parameters_;
   EnsembleDetector ensemble_;
   PersonTracker tracker_;

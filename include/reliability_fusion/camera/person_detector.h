@@ -18,13 +18,23 @@ namespace reliability_fusion
 struct Detection
 {
   cv::Rect2d box;       ///< full-body box estimate
-  double score = 0.0;   ///< calibrated person score in [0, 1]
+  double score = 0.0;   ///< calibrated person score in [kMinDetectionScore, kMaxDetectionScore]
   double raw = 0.0;     ///< the member's own confidence (SVM margin, neighbours, DNN probability)
   std::string source;   ///< which member found it
 };
 
 /// Logistic map of a raw confidence: 1 / (1 + exp(-gain * (raw - offset))). Monotone in raw.
 double logisticScore(double raw, double gain, double offset);
+
+/// Limits of a detection's calibrated score: a detection never claims certainty either way. The
+/// calibration rests on a few dozen labelled people, which support about (n + 1) / (n + 2) at best.
+constexpr double kMinDetectionScore = 0.02;
+constexpr double kMaxDetectionScore = 0.98;
+
+/// A member's calibration map: logisticScore(raw, gain, offset) kept within
+/// [kMinDetectionScore, kMaxDetectionScore]. gain and offset per member are fitted on labelled
+/// images (scripts/measure-real prints the fit and the reliability table).
+double calibratedScore(double raw, double gain, double offset);
 
 /// Intersection over union of two boxes (0 when either is empty).
 double iou(const cv::Rect2d& a, const cv::Rect2d& b);
@@ -52,8 +62,10 @@ struct HogParameters
   double region_hit_threshold = -0.3;  ///< the floor inside a search region around the tracked person
   double scale = 1.05;         ///< pyramid step
   int stride = 8;              ///< window stride in pixels
-  double gain = 3.0;           ///< logistic gain on the margin
-  double offset = 0.5;         ///< margin at which the score is 0.5
+  /// Calibration: logistic of the margin (fitted on the labelled images by scripts/measure-real
+  /// --fit: only 10 whole-frame detections, 5 people, so a rough fit).
+  double gain = 1.9;           ///< logistic gain on the margin
+  double offset = 0.6;         ///< margin at which the score is 0.5
 };
 
 class HogDetector : public PersonDetector
@@ -145,9 +157,11 @@ public:
   std::size_t size() const { return members_.size(); }
   const PersonDetector& member(std::size_t i) const { return *members_.at(i); }
   /// Detections of every member in `roi` (members whose minimum size does not fit are skipped),
-  /// merged by NMS.
+  /// clipped to the image and merged by NMS.
   /// With `far_only`, members for close people are skipped.
   std::vector<Detection> detect(const cv::Mat& image, const cv::Rect& roi, bool far_only = false);
+  /// Each member's own detections in `roi` (clipped to the image, not merged): for calibration.
+  std::vector<Detection> detectEach(const cv::Mat& image, const cv::Rect& roi);
 
 private:
   std::vector<std::unique_ptr<PersonDetector>> members_;

@@ -16,6 +16,7 @@ struct ScoreVideoOptions
   std::vector<std::string> inputs;  ///< one video file, or image files in order
   long max_frames = -1;             ///< -1: all
   std::string detections;           ///< optional CSV of every merged detection
+  std::string members;              ///< optional CSV of each member's own whole-frame detections
   bool each = false;                ///< a fresh tracker per image (independent snapshots)
   bool help = false;
 };
