@@ -81,6 +81,10 @@ int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_camera_zero_copy");
+  // Held for the whole run: when the last NodeHandle of a test goes, roscpp shuts the node down and
+  // the next test restarts it, and a subscription made during that restart was seen linked twice
+  // (2 subscribers on cloud_zero_copy/points whenever the camera test took ~1 s longer).
+  ros::NodeHandle keep_node_alive;
   ros::AsyncSpinner spinner(2);
   spinner.start();
   return RUN_ALL_TESTS();

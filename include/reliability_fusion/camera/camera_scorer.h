@@ -1,5 +1,12 @@
 // The camera modality (issue 4): detector ensemble + tracker + region-of-interest search.
 // ROS-free: OpenCV only.
+//
+// Per frame (issue 11): the default member, the pedestrian SSD, is too slow for every frame on
+// one core as a whole-frame pass (the frame and its tiles: 3 network passes on a 4:3 frame, ~5 fps
+// on vtest.avi), so the whole-frame pass (fullFrameDetections) runs only on the periodic full
+// scan (every full_scan_every frames) and while nothing is tracked; in between, the region
+// search runs the network once on a small crop around the tracked person (ssd.region_size), and
+// the tracker carries the person from one to the next (~35 fps on vtest.avi, camera_benchmark).
 #pragma once
 
 #include <cstdint>
