@@ -18,6 +18,10 @@ TEST(CameraZeroCopy, TheScorerReceivesThePublishedObject)
 {
   ros::NodeHandle nh("zero_copy");
   ros::NodeHandle pnh("~");
+  // The transport is under test, not the detector: HOG starts in milliseconds where the default
+  // SSD takes ~1 s to load, and a slower first test made the cloud half below see its subscription
+  // linked twice (a roscpp timing race, 2 subscribers on cloud_zero_copy/points).
+  pnh.setParam("detectors", std::string("hog"));
   reliability_fusion::CameraScorerRos scorer(nh, pnh, "zero_copy_scorer");
   scorer.initialize();
   std::atomic<int> scores{ 0 };
@@ -81,9 +85,8 @@ int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_camera_zero_copy");
-  // Held for the whole run: when the last NodeHandle of a test goes, roscpp shuts the node down and
-  // the next test restarts it, and a subscription made during that restart was seen linked twice
-  // (2 subscribers on cloud_zero_copy/points whenever the camera test took ~1 s longer).
+  // Held for the whole run: otherwise roscpp shuts the node down when a test's last NodeHandle goes
+  // and restarts it for the next test.
   ros::NodeHandle keep_node_alive;
   ros::AsyncSpinner spinner(2);
   spinner.start();

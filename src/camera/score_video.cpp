@@ -138,6 +138,35 @@ ScoreVideoOptions parseScoreVideoArguments(const std::vector<std::string>& args)
   return o;
 }
 
+namespace
+{
+/// Opens a detection CSV (nothing to do for an empty path); false with a message when it cannot.
+bool openDetectionCsv(const std::string& path, std::ofstream& file, std::ostream& err)
+{
+  if (path.empty())
+    return true;
+  file.open(path);
+  if (!file)
+  {
+    err << "score_video: cannot write '" << path << "'\n";
+    return false;
+  }
+  file << "frame,source,score,raw,x,y,width,height\n";
+  return true;
+}
+
+void writeDetections(std::ostream& file, long frame, const std::vector<Detection>& detections)
+{
+  char line[256];
+  for (const auto& d : detections)
+  {
+    std::snprintf(line, sizeof(line), "%ld,%s,%.6f,%.4f,%.1f,%.1f,%.1f,%.1f\n", frame, d.source.c_str(), d.score, d.raw,
+                  d.box.x, d.box.y, d.box.width, d.box.height);
+    file << line;
+  }
+}
+}  // namespace
+
 int scoreVideoMain(const std::vector<std::string>& args, std::ostream& out, std::ostream& err)
 {
   ScoreVideoOptions o;
@@ -172,28 +201,9 @@ int scoreVideoMain(const std::vector<std::string>& args, std::ostream& out, std:
     err << "score_video: cannot read '" << o.inputs[0] << "' as a video or an image\n";
     return 2;
   }
-  std::ofstream detections;
-  if (!o.detections.empty())
-  {
-    detections.open(o.detections);
-    if (!detections)
-    {
-      err << "score_video: cannot write '" << o.detections << "'\n";
-      return 2;
-    }
-    detections << "frame,source,score,raw,x,y,width,height\n";
-  }
-  std::ofstream members;
-  if (!o.members.empty())
-  {
-    members.open(o.members);
-    if (!members)
-    {
-      err << "score_video: cannot write '" << o.members << "'\n";
-      return 2;
-    }
-    members << "frame,source,score,raw,x,y,width,height\n";
-  }
+  std::ofstream detections, members;
+  if (!openDetectionCsv(o.detections, detections, err) || !openDetectionCsv(o.members, members, err))
+    return 2;
   out << "frame,detected,score,x,y,width,height\n";
   char line[256];
   for (long frame = 0; o.max_frames < 0 || frame < o.max_frames; ++frame)
@@ -218,24 +228,10 @@ int scoreVideoMain(const std::vector<std::string>& args, std::ostream& out, std:
     if (o.each)
       scorer->reset();
     if (members.is_open())
-    {
-      for (const auto& d : scorer->memberDetections(image))
-      {
-        std::snprintf(line, sizeof(line), "%ld,%s,%.6f,%.4f,%.1f,%.1f,%.1f,%.1f\n", frame, d.source.c_str(), d.score,
-                      d.raw, d.box.x, d.box.y, d.box.width, d.box.height);
-        members << line;
-      }
-    }
+      writeDetections(members, frame, scorer->memberDetections(image));
     const CameraScore s = scorer->process(image);
     if (detections.is_open())
-    {
-      for (const auto& d : s.detections)
-      {
-        std::snprintf(line, sizeof(line), "%ld,%s,%.6f,%.4f,%.1f,%.1f,%.1f,%.1f\n", frame, d.source.c_str(), d.score,
-                      d.raw, d.box.x, d.box.y, d.box.width, d.box.height);
-        detections << line;
-      }
-    }
+      writeDetections(detections, frame, s.detections);
     if (s.detected)
       std::snprintf(line, sizeof(line), "%ld,1,%.6f,%.1f,%.1f,%.1f,%.1f\n", frame, s.score, s.box.x, s.box.y,
                     s.box.width, s.box.height);
