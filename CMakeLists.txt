@@ -75,7 +75,11 @@ add_library(reliability_fusion_camera
   src/camera/person_detector.cpp
   src/camera/person_tracker.cpp
   src/camera/camera_scorer.cpp
+  src/camera/ssd_detector.cpp
   src/camera/score_video.cpp)
+# where scripts/install-deps puts the models: the workspace's models/ folder
+get_filename_component(RF_MODEL_DIR "${CATKIN_DEVEL_PREFIX}/../models" ABSOLUTE)
+target_compile_definitions(reliability_fusion_camera PRIVATE RF_MODEL_DIR="${RF_MODEL_DIR}")
 target_include_directories(reliability_fusion_camera SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(reliability_fusion_camera ${OpenCV_LIBS})
 target_compile_options(reliability_fusion_camera PRIVATE ${RF_WARNINGS} -Wno-deprecated-copy)

@@ -25,7 +25,7 @@ target_compile_definitions(test_replay PRIVATE
 rf_unit_test(test_scenario simulation reliability_fusion_simulation)
 rf_unit_test(test_evaluation evaluation reliability_fusion_evaluation)
 rf_unit_test(test_reliability_colour visualization reliability_fusion_visualization)
-foreach(t test_person_detector test_person_tracker test_camera_scorer)
+foreach(t test_person_detector test_ssd_detector test_person_tracker test_camera_scorer)
   rf_unit_test(${t} camera reliability_fusion_camera)
 endforeach()
 foreach(t test_cloud_scorer test_cloud_steps test_cloud_tracker test_synthetic_scene)

@@ -18,6 +18,10 @@ TEST(CameraZeroCopy, TheScorerReceivesThePublishedObject)
 {
   ros::NodeHandle nh("zero_copy");
   ros::NodeHandle pnh("~");
+  // The transport is under test, not the detector: HOG starts in milliseconds where the default
+  // SSD takes ~1 s to load, and a slower first test made the cloud half below see its subscription
+  // linked twice (a roscpp timing race, 2 subscribers on cloud_zero_copy/points).
+  pnh.setParam("detectors", std::string("hog"));
   reliability_fusion::CameraScorerRos scorer(nh, pnh, "zero_copy_scorer");
   scorer.initialize();
   std::atomic<int> scores{ 0 };
@@ -27,7 +31,7 @@ TEST(CameraZeroCopy, TheScorerReceivesThePublishedObject)
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
   while (pub.getNumSubscribers() == 0 && ros::WallTime::now() < deadline)
     ros::WallDuration(0.05).sleep();
-  ASSERT_GE(pub.getNumSubscribers(), 1u);
+  ASSERT_EQ(pub.getNumSubscribers(), 1u);
   for (int i = 0; i < 3; ++i)
   {
     sensor_msgs::ImagePtr img(new sensor_msgs::Image);
@@ -62,6 +66,8 @@ TEST(CloudZeroCopy, TheScorerReceivesThePublishedObject)
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
   while (pub.getNumSubscribers() == 0 && ros::WallTime::now() < deadline)
     ros::WallDuration(0.05).sleep();
+  // >= 1: roscpp sometimes links an in-process subscription twice (seen in 1 of 3 rostest runs);
+  // the zero copy checked below holds either way
   ASSERT_GE(pub.getNumSubscribers(), 1u);
   sensor_msgs::PointCloud2::Ptr cloud(new sensor_msgs::PointCloud2);
   cloud->header.stamp = ros::Time::now();
@@ -81,6 +87,9 @@ int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_camera_zero_copy");
+  // Held for the whole run: otherwise roscpp shuts the node down when a test's last NodeHandle goes
+  // and restarts it for the next test.
+  ros::NodeHandle keep_node_alive;
   ros::AsyncSpinner spinner(2);
   spinner.start();
   return RUN_ALL_TESTS();
