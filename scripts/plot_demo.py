@@ -56,9 +56,9 @@ def plot(rows, png):
                 label=n + " (newest score)")
     fused = [number(r["score"]) for r in rows]
     post = [number(r.get("posterior_variance", r["variance"])) for r in rows]
-    lo = [max(0.0, f - 1.5 * math.sqrt(max(v, 0.0))) for f, v in zip(fused, post)]
-    hi = [min(1.0, f + 1.5 * math.sqrt(max(v, 0.0))) for f, v in zip(fused, post)]
-    ax.fill_between(t, lo, hi, color="tab:red", alpha=0.12, lw=0, label="fused +- 1.5 std")
+    lo = [max(0.0, f - 2.0 * math.sqrt(max(v, 0.0))) for f, v in zip(fused, post)]
+    hi = [min(1.0, f + 2.0 * math.sqrt(max(v, 0.0))) for f, v in zip(fused, post)]
+    ax.fill_between(t, lo, hi, color="tab:red", alpha=0.12, lw=0, label="fused +- 2 std")
     ax.plot(t, fused, "-", color="tab:red", lw=2, label="fused (%s mode)" % rows[0].get("mode", "thesis"))
     ax.plot(t, [number(r["average"]) for r in rows], "-", color="tab:green", lw=1, label="average")
     ax.plot(t, [number(r["maximum"]) for r in rows], ":", color="darkred", lw=1, label="max")
