@@ -87,7 +87,7 @@ def summary(rows, phases):
     names = [h[len("present_"):] for h in rows[0] if h.startswith("present_")]
     t0 = float(rows[0]["stamp"])
     duration = float(rows[-1]["stamp"]) - t0
-    out = ["reliability_fusion demo: %d fusion steps over %.1f s (%s mode)" % (len(rows), duration,
+    out = ["reliability_fusion: %d fusion steps over %.1f s (%s mode)" % (len(rows), duration,
                                                                                 rows[0].get("mode", "thesis"))]
     out.append("  levels: " + counts(rows))
     if phases:

@@ -25,14 +25,15 @@ def callback(msg):
         for n in names:
             header += ["present_" + n, "latest_" + n, "mean_" + n, "variance_" + n, "weight_" + n, "age_" + n,
                        "new_" + n]
-        header += ["prior_weight", "has_position", "x", "y", "z"]
+        header += ["prior_weight", "has_position", "x", "y", "z", "frame"]
         writer.writerow(header)
     row = ["%.6f" % msg.header.stamp.to_sec(), msg.mode, msg.score, msg.variance, msg.posterior_variance,
            msg.upper_bound, int(msg.detected), msg.level, int(msg.blind), msg.threshold, msg.average, msg.maximum,
            msg.num_present]
     for m in msg.modalities:
         row += [int(m.present), m.latest_score, m.mean, m.variance, m.weight, m.age, m.new_scores]
-    row += [msg.prior_weight, int(msg.has_position), msg.position.x, msg.position.y, msg.position.z]
+    row += [msg.prior_weight, int(msg.has_position), msg.position.x, msg.position.y, msg.position.z,
+            msg.header.frame_id]
     writer.writerow(row)
     out.flush()
 

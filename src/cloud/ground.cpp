@@ -204,4 +204,22 @@ Eigen::Vector4f groundInInputFrame(const GroundFrame& ground, const Eigen::Isome
   return Eigen::Vector4f(n_in.x(), n_in.y(), n_in.z(), d_in);
 }
 
+std::string inferUpAxis(const std::string& frame_id, const std::vector<Eigen::Vector3f>& points)
+{
+  if (frame_id.find("optical") != std::string::npos)
+  {
+    return "-y";
+  }
+  std::size_t finite = 0, ahead = 0;
+  for (const auto& p : points)
+  {
+    if (p.allFinite())
+    {
+      ++finite;
+      ahead += p.z() > 0.05f ? 1 : 0;
+    }
+  }
+  return finite >= 100 && ahead >= 0.98 * static_cast<double>(finite) ? "-y" : "z";
+}
+
 }  // namespace reliability_fusion

@@ -6,6 +6,7 @@
 #include <geometry_msgs/PointStamped.h>
 #include <tf2_eigen/tf2_eigen.h>
 
+#include "reliability_fusion/cloud/ground.h"
 #include "reliability_fusion/common/parameter_error.h"
 #include "reliability_fusion/ros/conversions.h"
 #include "reliability_fusion/ros/parameters.h"
@@ -176,11 +177,11 @@ void CloudScorerRos::cloudCallback(const sensor_msgs::PointCloud2ConstPtr& msg)
   }
   if (up_axis_ == "auto" && !to_base)
   {
-    // REP 103: optical frames look along z with y down
-    const bool optical = msg->header.frame_id.find("optical") != std::string::npos;
-    if ((parameters_.up_axis == "-y") != optical)
+    // REP 103: optical frames look along z with y down (by name, or by what the sensor sees)
+    const std::string up = inferUpAxis(msg->header.frame_id, points);
+    if (parameters_.up_axis != up)
     {
-      parameters_.up_axis = optical ? "-y" : "z";
+      parameters_.up_axis = up;
       scorer_ = std::make_unique<CloudScorer>(parameters_);
     }
   }

@@ -45,6 +45,7 @@ const char* kUsage =
     "  --rate HZ          both rates at once\n"
     "  --seed N           seed of the LiDAR noise (default 1)\n"
     "  --video FILE       the video (default /usr/share/doc/opencv-doc/examples/data/vtest.avi)\n"
+    "  --no-tf            leave /tf_static out (a bag as recorded on a robot without tf)\n"
     "exit status: 0 ok, 2 bad option or unreadable video (a one-line message)\n";
 
 struct Options
@@ -52,11 +53,13 @@ struct Options
   std::string out, video = "/usr/share/doc/opencv-doc/examples/data/vtest.avi";
   double seconds = 16.0, camera_rate = 15.0, lidar_rate = 10.0;
   unsigned seed = 1;
+  bool tf = true;
 };
 
 Options parse(const std::vector<std::string>& args, bool& help)
 {
-  const CommandLine cl(args, { "--seconds", "--camera-rate", "--lidar-rate", "--rate", "--seed", "--video" });
+  const CommandLine cl(args, { "--seconds", "--camera-rate", "--lidar-rate", "--rate", "--seed", "--video" },
+                       { "--no-tf" });
   help = cl.help();
   Options o;
   o.seconds = cl.number("--seconds", o.seconds);
@@ -71,6 +74,7 @@ Options parse(const std::vector<std::string>& args, bool& help)
   o.seed = static_cast<unsigned>(std::min<std::size_t>(cl.count("--seed", 1), 0xffffffffu));
   if (const auto v = cl.value("--video"))
     o.video = *v;
+  o.tf = !cl.flag("--no-tf");
   if (help)
     return o;
   if (cl.positionals().size() != 1)
@@ -193,7 +197,8 @@ int run(const Options& o)
   ros::Time::init();
   rosbag::Bag bag(o.out, rosbag::bagmode::Write);
   const ros::Time t0(1700000000, 0);
-  bag.write("/tf_static", t0, staticTransforms(t0));
+  if (o.tf)
+    bag.write("/tf_static", t0, staticTransforms(t0));
   std::mt19937 rng(o.seed);
   const int images = static_cast<int>(std::round(o.seconds * o.camera_rate));
   const int scans = static_cast<int>(std::round(o.seconds * o.lidar_rate));

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -74,5 +75,11 @@ void estimateLocalGround(const std::vector<Eigen::Vector3f>& cloud, float cell, 
 
 /// The ground as a plane in the input frame: (n, d) with n.q + d = height, n unit and up.
 Eigen::Vector4f groundInInputFrame(const GroundFrame& ground, const Eigen::Isometry3f& to_work);
+
+/// The up axis of a cloud without a transform (`~up_axis: auto`): "-y" for an optical frame, else
+/// "z" (REP 103). A frame is taken as optical when its name says so, or when nearly every point
+/// (>= 98% of the finite ones, at least 100 of them) lies in front of the sensor along z, as a depth
+/// camera sees the world (a LiDAR or a body-frame sensor sees the ground below it).
+std::string inferUpAxis(const std::string& frame_id, const std::vector<Eigen::Vector3f>& points);
 
 }  // namespace reliability_fusion

@@ -238,3 +238,19 @@ TEST(CloudFiles, KittiAndNuscenesBinariesAreRead)
   std::remove(kitti.c_str());
   std::remove(nus.c_str());
 }
+
+TEST(Ground, TheUpAxisOfACloudWithoutATransform)
+{
+  using reliability_fusion::inferUpAxis;
+  std::vector<Eigen::Vector3f> camera, lidar;
+  for (int i = 0; i < 200; ++i)
+  {
+    camera.emplace_back(0.01f * i - 1.0f, 0.005f * i - 0.5f, 1.0f + 0.02f * i);  // all in front along z
+    lidar.emplace_back(0.05f * i - 5.0f, 1.0f, i % 2 ? 0.5f : -1.7f);            // the ground below
+  }
+  EXPECT_EQ(inferUpAxis("head_rgbd_sensor_rgb_frame", camera), "-y") << "what the sensor sees";
+  EXPECT_EQ(inferUpAxis("camera_color_optical_frame", lidar), "-y") << "what the name says";
+  EXPECT_EQ(inferUpAxis("velodyne", lidar), "z");
+  EXPECT_EQ(inferUpAxis("velodyne", std::vector<Eigen::Vector3f>(camera.begin(), camera.begin() + 50)), "z")
+      << "too few points to tell";
+}
