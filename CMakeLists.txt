@@ -56,15 +56,31 @@ add_library(reliability_fusion_io src/io/csv.cpp src/io/command_line.cpp src/io/
 target_link_libraries(reliability_fusion_io reliability_fusion_core)
 target_compile_options(reliability_fusion_io PRIVATE ${RF_WARNINGS})
 
-# ---- simulation: seeded random numbers, the robot scenario suite ------------------------------
-add_library(reliability_fusion_simulation src/simulation/seeded_random.cpp src/simulation/scenario.cpp)
+# ---- simulation: seeded random numbers, the simulated modality, the robot scenario suite --------
+add_library(reliability_fusion_simulation src/simulation/seeded_random.cpp src/simulation/simulated_modality.cpp
+  src/simulation/scenario.cpp)
 target_link_libraries(reliability_fusion_simulation reliability_fusion_core)
 target_compile_options(reliability_fusion_simulation PRIVATE ${RF_WARNINGS})
 
-# ---- evaluation: the thesis' experiment and the report ------------------------------------------
-add_library(reliability_fusion_evaluation src/evaluation/evaluation.cpp)
+# ---- evaluation: metrics, the thesis' table (data/), the experiment, the scenario runs, the report --
+add_library(reliability_fusion_evaluation
+  src/evaluation/metrics.cpp
+  src/evaluation/modality1_csv.cpp
+  src/evaluation/thesis_table.cpp
+  src/evaluation/experiment.cpp
+  src/evaluation/scenario_runs.cpp
+  src/evaluation/report_format.cpp
+  src/evaluation/report_tables.cpp
+  src/evaluation/report_claims.cpp
+  src/evaluation/report_robot.cpp
+  src/evaluation/report_csv.cpp
+  src/evaluation/evaluate_cli.cpp)
 target_link_libraries(reliability_fusion_evaluation reliability_fusion_simulation reliability_fusion_io)
 target_compile_options(reliability_fusion_evaluation PRIVATE ${RF_WARNINGS})
+# Where `evaluate` finds the thesis' data files by default (the source tree first, then the install space).
+target_compile_definitions(reliability_fusion_evaluation PRIVATE
+  RF_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  RF_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/data")
 
 # ---- visualization: the reliability colour map (ROS-free) -------------------------------------
 add_library(reliability_fusion_visualization src/visualization/reliability_colour.cpp)
@@ -114,7 +130,7 @@ add_library(reliability_fusion_nodelets src/nodelets/fusion_nodelet.cpp src/node
   src/nodelets/cloud_scorer_nodelet.cpp src/nodelets/reliability_markers_nodelet.cpp
   src/nodelets/score_simulator_nodelet.cpp)
 target_link_libraries(reliability_fusion_nodelets reliability_fusion_ros reliability_fusion_camera_ros
-  reliability_fusion_cloud_ros reliability_fusion_evaluation ${catkin_LIBRARIES})
+  reliability_fusion_cloud_ros reliability_fusion_simulation ${catkin_LIBRARIES})
 target_compile_options(reliability_fusion_nodelets PRIVATE ${RF_WARNINGS})
 
 foreach(n fusion camera_scorer cloud_scorer)

@@ -1,7 +1,7 @@
 // ScoreSimulator: the thesis' simulated modality (docs/method.md section 7) as a ModalityScore stream:
 // four phases of ~phase_length frames with scores clamp(mu + sigma z, 0, 1), mu and sigma from the
-// pattern's levels for the four letters of ~means and ~stds, z from the seeded generator of the
-// evaluation (identical on every machine); the four phases repeat.
+// pattern's levels for the four letters of ~means and ~stds, z from the simulated modality's seeded
+// generator (simulation/simulated_modality.h, identical on every machine); the four phases repeat.
 #include <algorithm>
 #include <memory>
 #include <stdexcept>
@@ -13,8 +13,8 @@
 #include <ros/ros.h>
 
 #include "reliability_fusion/ModalityScore.h"
-#include "reliability_fusion/evaluation/evaluation.h"
 #include "reliability_fusion/ros/parameters.h"
+#include "reliability_fusion/simulation/simulated_modality.h"
 
 namespace reliability_fusion
 {

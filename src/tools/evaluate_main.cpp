@@ -1,9 +1,10 @@
-// evaluate: the thesis' experiment reproduced on the fusion core (see `evaluate --help`). No ROS master needed.
+// evaluate: the thesis' experiment and the robot scenario suite on the fusion core (see `evaluate --help`).
+// No ROS master needed.
 #include <iostream>
 #include <string>
 #include <vector>
 
-#include "reliability_fusion/evaluation/evaluation.h"
+#include "reliability_fusion/evaluation/evaluate_cli.h"
 
 int main(int argc, char** argv)
 {
