@@ -31,9 +31,13 @@ prior_std: 0.5
 # Added to every window variance so that a constant window still has a finite precision. [1e-12, 1]
 epsilon: 1.0e-6
 
-# Robot mode: variance of the person score added per second between scores (how fast a person can
-# appear or leave). Larger: faster reaction, noisier estimate. [1e-4, 100] per second
-process_noise_rate: 2.0
+# Robot mode: variance of the person score added per second between scores (how much it may drift
+# between frames). Larger: a noisier estimate that follows each score more. [1e-4, 100] per second
+process_noise_rate: 0.5
+# Robot mode: a score further than this many standard deviations of its innovation from the
+# estimate is a change of the scene (a person appeared or left), not noise: the estimate's variance
+# is raised so that the score is believed at once. [0, 10], 0: off
+jump_gate: 2.5
 # Robot mode: the least variance a modality's score is weighted with (std 0.07: no person scorer
 # is better than that frame to frame), so that a scorer repeating 1.000 is not infinitely
 # reliable. [1e-4, 0.25]

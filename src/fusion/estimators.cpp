@@ -28,7 +28,7 @@ ThesisEstimator::Outcome ThesisEstimator::step(const std::vector<WindowMoments>&
 }
 
 void RobotEstimator::update(double stamp, double score, double measurement_variance, double rate,
-                            double max_variance)
+                            double max_variance, double jump_gate)
 {
   if (has_time_)
   {
@@ -39,6 +39,7 @@ void RobotEstimator::update(double stamp, double score, double measurement_varia
     time_ = stamp;
     has_time_ = true;
   }
+  estimate_ = jumpAdapt(estimate_, score, measurement_variance, jump_gate, std::max(max_variance, estimate_.variance));
   estimate_ = kalmanUpdate(estimate_, score, measurement_variance);
 }
 

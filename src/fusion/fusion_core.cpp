@@ -216,8 +216,12 @@ void FusionCore::stepRobot(double now, FusionResult& result)
   for (const auto& [stamp, m, score] : queued)
   {
     WindowedStatistics& w = channels_[m].window();
+    // A jump of the scene shows in the modality's own scores first: the score must also stand out of
+    // its own window (a steady scorer that keeps disagreeing with another is weighed, not believed).
+    const bool moved = !w.ready() || sticksOut(score, w.mean(), w.variance() + p.variance_floor, p.jump_gate);
     w.add(score);
-    robot_.update(stamp, score, robotMeasurementVariance(w, p.variance_floor), p.process_noise_rate, max_variance);
+    robot_.update(stamp, score, robotMeasurementVariance(w, p.variance_floor), p.process_noise_rate, max_variance,
+                  moved ? p.jump_gate : 0.0);
     ++result.modalities[m].new_samples;
   }
   double denominator = 1.0 / prior.variance;

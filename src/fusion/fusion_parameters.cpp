@@ -123,6 +123,7 @@ void FusionParameters::validate() const
   // The estimate's uncertainty must grow with time, or the robot mode latches like the thesis.
   requireIn("process_noise_rate", process_noise_rate, 1e-4, 100.0, "in [1e-4, 100] per second (> 0)");
   requireIn("variance_floor", variance_floor, 1e-4, 0.25, "in [1e-4, 0.25]");
+  requireIn("jump_gate", jump_gate, 0.0, 10.0, "in [0, 10] (0: off)");
   requireIn("clear_confidence", clear_confidence, 0.0, 10.0, "in [0, 10]");
   if (blind_level != Level::Slow && blind_level != Level::Brake)
   {

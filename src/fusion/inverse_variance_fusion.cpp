@@ -48,6 +48,23 @@ double measurementVariance(double window_variance, double floor)
   return std::max(window_variance, floor);
 }
 
+Estimate jumpAdapt(const Estimate& estimate, double score, double measurement_variance, double gate,
+                   double max_variance)
+{
+  Estimate e = estimate;
+  const double innovation = score - e.mean;
+  if (sticksOut(score, e.mean, e.variance + measurement_variance, gate))
+  {
+    e.variance = std::min(std::max(e.variance, innovation * innovation - measurement_variance), max_variance);
+  }
+  return e;
+}
+
+bool sticksOut(double x, double mean, double variance, double gate)
+{
+  return gate > 0.0 && (x - mean) * (x - mean) > gate * gate * variance;
+}
+
 Estimate kalmanUpdate(const Estimate& estimate, double score, double measurement_variance)
 {
   const double gain = estimate.variance / (estimate.variance + measurement_variance);

@@ -44,7 +44,9 @@ std::string replayUsage()
          "  --no-detection P          '-' cells: auto (missing in thesis mode, zero in robot mode),\n"
          "                            missing or zero (default auto)\n"
          "  --process-noise Q         thesis: added to the prior variance before each step, in [0, 1] (default 0)\n"
-         "  --process-noise-rate R    robot: score variance added per second, in [1e-4, 100] (default 2)\n"
+         "  --process-noise-rate R    robot: score variance added per second, in [1e-4, 100] (default 0.5)\n"
+         "  --jump-gate G             robot: a score G innovation stds away is a change of the scene, in [0, 10]\n"
+         "                            (default 2.5; 0: off)\n"
          "  --variance-floor F        robot: least variance of a modality's score, in [1e-4, 0.25] (default 0.005)\n"
          "  --clear-confidence Z      robot: CLEAR needs mean + Z std < slow threshold, in [0, 10] (default 2)\n"
          "  --blind-level L           robot: level while every modality is stale, slow or brake (default slow)\n"
@@ -57,7 +59,7 @@ namespace
 {
 const std::set<std::string> kReplayOptions = { "--mode", "--window", "--prior-mean", "--prior-std", "--epsilon",
                                                "--threshold", "--slow-threshold", "--brake-threshold", "--timeout",
-                                               "--no-detection", "--process-noise", "--process-noise-rate",
+                                               "--no-detection", "--process-noise", "--process-noise-rate", "--jump-gate",
                                                "--variance-floor", "--clear-confidence", "--blind-level" };
 
 void applyOption(FusionParameters& p, const std::string& name, const std::string& value)
@@ -82,6 +84,8 @@ void applyOption(FusionParameters& p, const std::string& name, const std::string
     p.process_noise = optionNumber(name, value);
   else if (name == "--process-noise-rate")
     p.process_noise_rate = optionNumber(name, value);
+  else if (name == "--jump-gate")
+    p.jump_gate = optionNumber(name, value);
   else if (name == "--variance-floor")
     p.variance_floor = optionNumber(name, value);
   else if (name == "--clear-confidence")

@@ -59,6 +59,7 @@ void readFusionParameters(const ros::NodeHandle& pnh, FusionParameters& f)
   readParameter(pnh, "timeout", f.timeout, "in [0.001, 3600] s");
   readParameter(pnh, "process_noise", f.process_noise, "in [0, 1]");
   readParameter(pnh, "process_noise_rate", f.process_noise_rate, "in [1e-4, 100] per second");
+  readParameter(pnh, "jump_gate", f.jump_gate, "in [0, 10]");
   readParameter(pnh, "variance_floor", f.variance_floor, "in [1e-4, 0.25]");
   readParameter(pnh, "clear_confidence", f.clear_confidence, "in [0, 10]");
   std::string text = toString(f.no_detection);
@@ -88,6 +89,7 @@ void forEachNumber(Config& config, Parameters& p, F f)
   f(config.brake_threshold, p.brake_threshold);
   f(config.process_noise, p.process_noise);
   f(config.process_noise_rate, p.process_noise_rate);
+  f(config.jump_gate, p.jump_gate);
   f(config.variance_floor, p.variance_floor);
   f(config.clear_confidence, p.clear_confidence);
   f(config.timeout, p.timeout);

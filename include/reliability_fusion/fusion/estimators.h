@@ -35,7 +35,10 @@ private:
 
 /// Robot mode: a one-dimensional Kalman filter on the person score. The variance grows by
 /// `rate` per second between scores (predict) and each score is fused once, when it is stamped
-/// (update), with the measurement variance of its modality's window.
+/// (update), with the measurement variance of its modality's window. A score further than
+/// `jump_gate` standard deviations of its innovation from the estimate is taken as a change of the
+/// scene (a person appeared or left), not as noise: the variance is first raised to what that
+/// innovation implies (docs/method.md section 8.2).
 class RobotEstimator
 {
 public:
@@ -43,7 +46,8 @@ public:
 
   /// Predicts to `stamp` (a stamp older than the newest fused one is fused at that time) and
   /// fuses `score` with variance `measurement_variance`.
-  void update(double stamp, double score, double measurement_variance, double rate, double max_variance);
+  void update(double stamp, double score, double measurement_variance, double rate, double max_variance,
+              double jump_gate = 0.0);
   /// The estimate predicted to `now` (the stored state is not changed).
   Estimate at(double now, double rate, double max_variance) const;
   /// The estimate right after the newest score (the initial estimate before the first one).

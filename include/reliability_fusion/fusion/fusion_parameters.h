@@ -55,7 +55,8 @@ struct FusionParameters
   double process_noise = 0.0;      ///< q: added to the prior variance before each step, in [0, 1] (0 = thesis)
 
   // Robot mode only.
-  double process_noise_rate = 2.0;    ///< score variance per second added to the estimate, in [1e-4, 100]
+  double process_noise_rate = 0.5;    ///< score variance per second added to the estimate, in [1e-4, 100]
+  double jump_gate = 2.5;             ///< a score this many innovation stds away is a change of the scene, in [0, 10] (0: off)
   double variance_floor = 0.005;      ///< lower bound of a modality's measurement variance, in [1e-4, 0.25]
   double clear_confidence = 2.0;      ///< z: CLEAR needs mean + z * std < slow_threshold, in [0, 10]
   Level blind_level = Level::Slow;    ///< the level while every modality is stale: Slow or Brake

@@ -50,6 +50,16 @@ Estimate predict(const Estimate& estimate, double rate, double dt, double max_va
 /// is the variance of its window with the new score in it.
 double measurementVariance(double window_variance, double floor);
 
+/// Robot mode, the jump test before an update: when the innovation nu = x - mu is larger than `gate`
+/// standard deviations of its own spread, nu^2 > gate^2 (sigma2 + R), the scene changed (a person
+/// appeared or left): sigma2 becomes max(sigma2, nu^2 - R) (at most max_variance), so that the score
+/// is believed. gate = 0: never.
+Estimate jumpAdapt(const Estimate& estimate, double score, double measurement_variance, double gate,
+                   double max_variance);
+
+/// True when x lies more than `gate` standard deviations (sqrt(variance)) from `mean`.
+bool sticksOut(double x, double mean, double variance, double gate);
+
 /// Robot mode, update with one score x of variance R (a 1-D Kalman filter):
 /// K = sigma2 / (sigma2 + R), mu += K (x - mu), sigma2 *= (1 - K).
 Estimate kalmanUpdate(const Estimate& estimate, double score, double measurement_variance);

@@ -73,12 +73,21 @@ TEST(RunMethods, TwoFramesByHandInRobotMode)
   mu += k * (0.2 - mu);
   var *= 1.0 - k;
   EXPECT_NEAR(r.robot[0], mu, 1e-12);
-  // Frame 1 (t = 1/15 s): predict by 2 per s x 1/15 s; modality 1's window {0, 0.8}: R = 0.32 + eps;
-  // the simulated {0.2, 0.2}: R = the floor 0.005.
-  var += 2.0 / 15.0;
+  // Frame 1 (t = 1/15 s): predict by the default rate x 1/15 s; modality 1's window {0, 0.8}: R = 0.32
+  // + eps; the simulated {0.2, 0.2}: R = the floor 0.005. Both windows held one score before, so the
+  // jump test applies (docs/method.md section 8.2): nu^2 > 2.5^2 (var + R) raises var to nu^2 - R.
+  const FusionParameters robot = FusionParameters::robotDefaults();
+  const auto jump = [&](double x, double r) {
+    const double nu = x - mu;
+    if (nu * nu > robot.jump_gate * robot.jump_gate * (var + r))
+      var = std::min(std::max(var, nu * nu - r), 0.25);
+  };
+  var += robot.process_noise_rate / 15.0;
+  jump(0.8, 0.32 + 1e-6);
   k = var / (var + 0.32 + 1e-6);
   mu += k * (0.8 - mu);
   var *= 1.0 - k;
+  jump(0.2, 0.005);
   k = var / (var + 0.005);
   mu += k * (0.2 - mu);
   EXPECT_NEAR(r.robot[1], mu, 1e-12);

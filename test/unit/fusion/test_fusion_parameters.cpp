@@ -57,7 +57,8 @@ TEST(FusionParameters, RobotDefaultsAreTheRecommendedOnes)
   EXPECT_EQ(p.window, 12u);
   EXPECT_DOUBLE_EQ(p.prior_mean, 0.5);
   EXPECT_DOUBLE_EQ(p.prior_std, 0.5);
-  EXPECT_DOUBLE_EQ(p.process_noise_rate, 2.0);
+  EXPECT_DOUBLE_EQ(p.process_noise_rate, 0.5);
+  EXPECT_DOUBLE_EQ(p.jump_gate, 2.5);
   EXPECT_DOUBLE_EQ(p.variance_floor, 0.005);
   EXPECT_DOUBLE_EQ(p.clear_confidence, 2.0);
   EXPECT_DOUBLE_EQ(p.timeout, 0.5);
@@ -129,6 +130,7 @@ TEST(FusionParameters, EveryBadValueNamesItsParameterAndRange)
   expectError([](FusionParameters& p) { p.variance_floor = 0.0; }, "variance_floor", "in [1e-4, 0.25]");
   expectError([](FusionParameters& p) { p.variance_floor = 0.3; }, "variance_floor", "in [1e-4, 0.25]");
   expectError([](FusionParameters& p) { p.clear_confidence = -1.0; }, "clear_confidence", "in [0, 10]");
+  expectError([](FusionParameters& p) { p.jump_gate = 11.0; }, "jump_gate", "in [0, 10]");
   expectError([](FusionParameters& p) { p.blind_level = Level::Clear; }, "blind_level", "'slow' or 'brake'");
 }
 

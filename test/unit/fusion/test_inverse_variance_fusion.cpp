@@ -56,6 +56,21 @@ TEST(InverseVarianceFusion, KalmanUpdateByHand)
   EXPECT_DOUBLE_EQ(measurementVariance(0.04, 0.005), 0.04);
 }
 
+TEST(InverseVarianceFusion, TheJumpTestRaisesTheVarianceForAChangeOfTheScene)
+{
+  // estimate 0.0 +- 0.05 (var 0.0025), a score 0.9 with R 0.06: nu^2 = 0.81 > 2.5^2 * 0.0625 = 0.39
+  Estimate e = jumpAdapt({ 0.0, 0.0025 }, 0.9, 0.06, 2.5, 0.25);
+  EXPECT_DOUBLE_EQ(e.variance, 0.25) << "nu^2 - R = 0.75, capped at 0.25";
+  EXPECT_DOUBLE_EQ(e.mean, 0.0);
+  e = jumpAdapt({ 0.0, 0.0025 }, 0.5, 0.06, 2.5, 0.25);  // 0.25 < 0.39: noise, nothing changes
+  EXPECT_DOUBLE_EQ(e.variance, 0.0025);
+  e = jumpAdapt({ 0.0, 0.0025 }, 0.7, 0.01, 2.5, 0.25);   // 0.49 > 0.08: raised to 0.48 -> cap? no: 0.25
+  EXPECT_DOUBLE_EQ(e.variance, 0.25);
+  e = jumpAdapt({ 0.2, 0.0025 }, 0.5, 0.001, 2.5, 0.25);  // 0.09 > 0.022: raised to 0.089
+  EXPECT_NEAR(e.variance, 0.089, 1e-12);
+  EXPECT_DOUBLE_EQ(jumpAdapt({ 0.0, 0.0025 }, 0.9, 0.06, 0.0, 0.25).variance, 0.0025) << "gate 0: off";
+}
+
 TEST(InverseVarianceFusion, SimultaneousKalmanUpdatesAreEq7)
 {
   // Section 8: fusing scores one after the other with no time between them is eq. 7 with the

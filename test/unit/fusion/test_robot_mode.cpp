@@ -57,12 +57,14 @@ TEST(RobotMode, TwoScoresByHand)
   const FusionResult r = core.step(1.1);
   // first score: one sample, R = 1/12; no time to predict over; K = 0.25 / (0.25 + 1/12) = 0.75
   const double mu1 = 0.5 + 0.75 * 0.3, p1 = 0.25 * 0.25;
-  // second, 0.05 s later: variance + 2 * 0.05; window {0.8, 0.9}: R = 0.005 + 1e-6
-  const double p2 = p1 + 0.1, r2 = 0.005 + 1e-6, k2 = p2 / (p2 + r2);
+  // second, 0.05 s later: variance + q * 0.05; window {0.8, 0.9}: R = 0.005 + 1e-6; the innovation
+  // 0.175 is well inside the jump gate (2.5 stds of sqrt(p2 + r2) = 0.30)
+  const double q = FusionParameters::robotDefaults().process_noise_rate;
+  const double p2 = p1 + q * 0.05, r2 = 0.005 + 1e-6, k2 = p2 / (p2 + r2);
   const double mu2 = mu1 + k2 * (0.9 - mu1), post = p2 * (1 - k2);
   EXPECT_EQ(r.mode, FusionMode::Robot);
   EXPECT_NEAR(r.fused, mu2, 1e-12);
-  EXPECT_NEAR(r.variance, post + 2.0 * 0.05, 1e-12) << "predicted to the step";
+  EXPECT_NEAR(r.variance, post + q * 0.05, 1e-12) << "predicted to the step";
   const double d = 1.0 / 0.25 + 1.0 / r2;  // the prior predicted to the step (no score before it) and R
   EXPECT_NEAR(r.posterior_variance, 1.0 / d, 1e-12) << "eq. 11's form with the measurement variance";
   EXPECT_NEAR(r.upper_bound, mu2 + 2.0 * std::sqrt(1.0 / d), 1e-12);
@@ -155,6 +157,29 @@ TEST(RobotMode, BlindIsNeverClearAndTheWindowsStartAgain)
   p.blind_level = Level::Brake;
   core.setParameters(p);
   EXPECT_EQ(core.step(3.0).level, Level::Brake);
+}
+
+TEST(RobotMode, AJumpOfTheSceneIsBelievedAtOnceNoiseIsNot)
+{
+  // Nobody for a second (steady zeros, R on the floor), then one score of 0.9: far outside the
+  // estimate's spread, so the variance is raised first and the estimate jumps; with the jump gate
+  // off the same score moves it only a little.
+  for (const double gate : { 2.5, 0.0 })
+  {
+    FusionParameters p = robot(12);
+    p.jump_gate = gate;
+    FusionCore core(p, { "cloud" });
+    for (int k = 0; k < 10; ++k)
+      core.addScore(0, score(1.0 + 0.1 * k, 0.0, false), 1.0 + 0.1 * k);
+    const FusionResult before = core.step(1.95);
+    core.addScore(0, score(2.0, 0.9), 2.0);
+    const FusionResult r = core.step(2.0);
+    if (gate > 0)
+      EXPECT_GT(r.fused, 0.6) << "a person appeared: believed at once";
+    else
+      EXPECT_LT(r.fused, 0.5) << "without the gate: the steady zeros weigh more";
+    EXPECT_LT(before.fused, 0.01);
+  }
 }
 
 TEST(RobotMode, BeforeAnyScoreTheLevelIsSlow)

@@ -182,8 +182,9 @@ TEST(Replay, RobotModeByHand)
   expectCell(rows[1][9], (1.0 / r0) / d0, 1e-12, "weight_cloud 0");
   expectCell(rows[1][13], mu + 2.0 * std::sqrt(1.0 / d0), 1e-12, "upper_bound 0");
   EXPECT_EQ(rows[1][12], "1") << "SLOW: the scorers disagree";
-  // t = 0.05: predict 2 * 0.05, then the camera's 0.9 with its window {0.8, 0.9}
-  const double prior = p + 0.1;
+  // t = 0.05: predict 0.5 (the default rate) * 0.05, then the camera's 0.9 with its window {0.8, 0.9}
+  // (inside the jump gate: 0.49 from the estimate, 2.5 innovation stds are 0.64)
+  const double prior = p + 0.025;
   const double r1 = 0.005 + 1e-6;
   k = prior / (prior + r1);
   mu += k * (0.9 - mu);
