@@ -227,6 +227,8 @@ catkin_install_python(PROGRAMS scripts/record_fused.py DESTINATION ${CATKIN_PACK
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# the models scripts/install-deps fetched into the workspace (not in git), when they are there
+install(DIRECTORY ${RF_MODEL_DIR}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/models OPTIONAL)
 
 # ---- Tests: tier 1 core gtests (test/unit/<module>/, one file per class), tier 2 rostests ----------
 if(CATKIN_ENABLE_TESTING)
