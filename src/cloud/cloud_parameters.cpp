@@ -83,4 +83,34 @@ void CloudScorerParameters::validate() const
     throw std::invalid_argument(parameterError("lost_clouds", std::to_string(lost_clouds), "an integer >= 0"));
 }
 
+CloudParameterFields cloudParameterFields(CloudScorerParameters& p)
+{
+  CloudParameterFields f;
+  f.numbers = { { "min_range", &p.min_range }, { "max_range", &p.max_range }, { "max_height", &p.max_height },
+                { "voxel_size", &p.voxel_size }, { "ground_band", &p.ground_band }, { "ground_z", &p.ground_z },
+                { "ground_tolerance", &p.ground_tolerance }, { "ground_max_tilt_deg", &p.ground_max_tilt_deg },
+                { "ground_fallback_percentile", &p.ground_fallback_percentile }, { "ground_cell", &p.ground_cell },
+                { "ground_max_step", &p.ground_max_step }, { "cluster_tolerance", &p.cluster_tolerance },
+                { "split_extent", &p.split_extent }, { "split_peak_distance", &p.split_peak_distance },
+                { "split_dip", &p.split_dip }, { "top_min", &p.top_min }, { "top_max", &p.top_max },
+                { "bottom_max", &p.bottom_max }, { "width_min", &p.width_min }, { "width_max", &p.width_max },
+                { "head_ratio_max", &p.head_ratio_max }, { "extent_max", &p.extent_max }, { "soft", &p.soft },
+                { "density_reference", &p.density_reference }, { "coverage_bin", &p.coverage_bin },
+                { "support_points", &p.support_points }, { "weight_top", &p.weight_top },
+                { "weight_bottom", &p.weight_bottom }, { "weight_width", &p.weight_width },
+                { "weight_extent", &p.weight_extent }, { "weight_density", &p.weight_density },
+                { "weight_coverage", &p.weight_coverage }, { "weight_head", &p.weight_head },
+                { "weight_support", &p.weight_support }, { "weight_visible", &p.weight_visible },
+                { "weight_torso", &p.weight_torso }, { "torso_min", &p.torso_min }, { "visible_min", &p.visible_min },
+                { "fov_min_deg", &p.fov_min_deg }, { "fov_max_deg", &p.fov_max_deg },
+                { "calibration_offset", &p.calibration_offset }, { "calibration_slope", &p.calibration_slope },
+                { "start_score", &p.start_score }, { "gate", &p.gate }, { "match_score", &p.match_score },
+                { "switch_margin", &p.switch_margin } };
+  f.integers = { { "ground_sample", &p.ground_sample }, { "min_cluster_points", &p.min_cluster_points },
+                 { "max_cluster_points", &p.max_cluster_points }, { "lost_clouds", &p.lost_clouds },
+                 { "switch_clouds", &p.switch_clouds } };
+  f.words = { { "ground_method", &p.ground_method }, { "clustering", &p.clustering } };
+  return f;
+}
+
 }  // namespace reliability_fusion

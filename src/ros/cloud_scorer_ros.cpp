@@ -40,56 +40,13 @@ void CloudScorerRos::initialize()
   readParameter(pnh_, "queue_size", queue_size_, "an integer in [1, 1000]");
   if (queue_size_ < 1 || queue_size_ > 1000)
     throw std::invalid_argument(parameterError("~queue_size", std::to_string(queue_size_), "an integer in [1, 1000]"));
-  readParameter(pnh_, "min_range", p.min_range, "a number");
-  readParameter(pnh_, "max_range", p.max_range, "a number");
-  readParameter(pnh_, "max_height", p.max_height, "a number");
-  readParameter(pnh_, "voxel_size", p.voxel_size, "a number");
-  readParameter(pnh_, "ground_method", p.ground_method, "'ransac' or 'height_band'");
-  readParameter(pnh_, "ground_band", p.ground_band, "a number");
-  readParameter(pnh_, "ground_z", p.ground_z, "a number");
-  readParameter(pnh_, "clustering", p.clustering, "'grid' or 'euclidean'");
-  readParameter(pnh_, "cluster_tolerance", p.cluster_tolerance, "a number");
-  readParameter(pnh_, "min_cluster_points", p.min_cluster_points, "an integer");
-  readParameter(pnh_, "fov_min_deg", p.fov_min_deg, "a number");
-  readParameter(pnh_, "fov_max_deg", p.fov_max_deg, "a number");
-  readParameter(pnh_, "start_score", p.start_score, "a number");
-  readParameter(pnh_, "gate", p.gate, "a number");
-  readParameter(pnh_, "lost_clouds", p.lost_clouds, "an integer");
-  readParameter(pnh_, "density_reference", p.density_reference, "a number");
-  // person-likeness features and weights (see README: the point-cloud scorer)
-  readParameter(pnh_, "top_min", p.top_min, "a number");
-  readParameter(pnh_, "top_max", p.top_max, "a number");
-  readParameter(pnh_, "bottom_max", p.bottom_max, "a number");
-  readParameter(pnh_, "width_min", p.width_min, "a number");
-  readParameter(pnh_, "width_max", p.width_max, "a number");
-  readParameter(pnh_, "extent_max", p.extent_max, "a number");
-  readParameter(pnh_, "head_ratio_max", p.head_ratio_max, "a number");
-  readParameter(pnh_, "support_points", p.support_points, "a number");
-  readParameter(pnh_, "soft", p.soft, "a number");
-  readParameter(pnh_, "split_extent", p.split_extent, "a number");
-  readParameter(pnh_, "ground_tolerance", p.ground_tolerance, "a number");
-  readParameter(pnh_, "ground_max_tilt_deg", p.ground_max_tilt_deg, "a number");
-  readParameter(pnh_, "ground_fallback_percentile", p.ground_fallback_percentile, "a number");
-  readParameter(pnh_, "ground_sample", p.ground_sample, "an integer");
-  readParameter(pnh_, "match_score", p.match_score, "a number");
-  readParameter(pnh_, "switch_clouds", p.switch_clouds, "an integer");
-  readParameter(pnh_, "switch_margin", p.switch_margin, "a number");
-  readParameter(pnh_, "ground_cell", p.ground_cell, "a number");
-  readParameter(pnh_, "ground_max_step", p.ground_max_step, "a number");
-  readParameter(pnh_, "visible_min", p.visible_min, "a number");
-  readParameter(pnh_, "weight_visible", p.weight_visible, "a number");
-  readParameter(pnh_, "torso_min", p.torso_min, "a number");
-  readParameter(pnh_, "weight_torso", p.weight_torso, "a number");
-  readParameter(pnh_, "calibration_offset", p.calibration_offset, "a number");
-  readParameter(pnh_, "calibration_slope", p.calibration_slope, "a number");
-  readParameter(pnh_, "weight_top", p.weight_top, "a number");
-  readParameter(pnh_, "weight_bottom", p.weight_bottom, "a number");
-  readParameter(pnh_, "weight_width", p.weight_width, "a number");
-  readParameter(pnh_, "weight_extent", p.weight_extent, "a number");
-  readParameter(pnh_, "weight_density", p.weight_density, "a number");
-  readParameter(pnh_, "weight_coverage", p.weight_coverage, "a number");
-  readParameter(pnh_, "weight_head", p.weight_head, "a number");
-  readParameter(pnh_, "weight_support", p.weight_support, "a number");
+  CloudParameterFields fields = cloudParameterFields(p);
+  for (auto& [name, value] : fields.numbers)
+    readParameter(pnh_, name, *value, "a number");
+  for (auto& [name, value] : fields.integers)
+    readParameter(pnh_, name, *value, "an integer");
+  for (auto& [name, value] : fields.words)
+    readParameter(pnh_, name, *value, "a word (see docs/cloud.md)");
   if (up_axis_ != "auto")
     p.up_axis = up_axis_;
   try
@@ -138,58 +95,56 @@ sensor_msgs::PointCloud2ConstPtr CloudScorerRos::lastCloud() const
   return last_cloud_;
 }
 
+bool CloudScorerRos::toBase(const std_msgs::Header& header, std::optional<Eigen::Isometry3f>& to_base)
+{
+  if (base_frame_.empty())
+    return true;  // no transform: the cloud's own frame, up from its ground plane
+  if (header.frame_id == base_frame_)
+  {
+    to_base = Eigen::Isometry3f::Identity();
+    return true;
+  }
+  try
+  {
+    const auto t =
+        tf_buffer_->lookupTransform(base_frame_, header.frame_id, header.stamp, ros::Duration(transform_timeout_));
+    to_base = tf2::transformToEigen(t).cast<float>();
+    return true;
+  }
+  catch (const tf2::TransformException& e)
+  {
+    ++tf_failures_;
+    ROS_WARN_THROTTLE(5.0, "%s: skipped a cloud: no transform %s -> %s (%s)", name_.c_str(), header.frame_id.c_str(),
+                      base_frame_.c_str(), e.what());
+    return false;
+  }
+}
+
 void CloudScorerRos::cloudCallback(const sensor_msgs::PointCloud2ConstPtr& msg)
 {
   std::lock_guard<std::mutex> lock(mutex_);
   last_cloud_ = msg;
   std::vector<Eigen::Vector3f> points;
-  try
-  {
-    points = cloudToPoints(*msg);
-  }
-  catch (const std::exception& e)
-  {
-    ++bad_clouds_;
-    last_bad_cloud_ = e.what();
-    ROS_WARN_THROTTLE(5.0, "%s: skipped a cloud: %s", name_.c_str(), e.what());
-    return;
-  }
   std::optional<Eigen::Isometry3f> to_base;
-  if (!base_frame_.empty() && msg->header.frame_id != base_frame_)
-  {
-    try
-    {
-      const auto t = tf_buffer_->lookupTransform(base_frame_, msg->header.frame_id, msg->header.stamp,
-                                                 ros::Duration(transform_timeout_));
-      to_base = tf2::transformToEigen(t).cast<float>();
-    }
-    catch (const tf2::TransformException& e)
-    {
-      ++tf_failures_;
-      ROS_WARN_THROTTLE(5.0, "%s: skipped a cloud: no transform %s -> %s (%s)", name_.c_str(),
-                        msg->header.frame_id.c_str(), base_frame_.c_str(), e.what());
-      return;
-    }
-  }
-  else if (!base_frame_.empty())
-  {
-    to_base = Eigen::Isometry3f::Identity();
-  }
-  if (up_axis_ == "auto" && !to_base)
-  {
-    // REP 103: optical frames look along z with y down (by name, or by what the sensor sees)
-    const std::string up = inferUpAxis(msg->header.frame_id, points);
-    if (parameters_.up_axis != up)
-    {
-      parameters_.up_axis = up;
-      scorer_ = std::make_unique<CloudScorer>(parameters_);
-    }
-  }
-  const auto t0 = std::chrono::steady_clock::now();
   CloudScore r;
   try
   {
+    points = cloudToPoints(*msg);
+    if (!toBase(msg->header, to_base))
+      return;
+    if (up_axis_ == "auto" && !to_base)
+    {
+      // REP 103: optical frames look along z with y down (by name, or by what the sensor sees)
+      const std::string up = inferUpAxis(msg->header.frame_id, points);
+      if (parameters_.up_axis != up)
+      {
+        parameters_.up_axis = up;
+        scorer_ = std::make_unique<CloudScorer>(parameters_);
+      }
+    }
+    const auto t0 = std::chrono::steady_clock::now();
     r = scorer_->process(points, to_base);
+    last_processing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   catch (const std::exception& e)
   {
@@ -198,14 +153,18 @@ void CloudScorerRos::cloudCallback(const sensor_msgs::PointCloud2ConstPtr& msg)
     ROS_WARN_THROTTLE(5.0, "%s: skipped a cloud: %s", name_.c_str(), e.what());
     return;
   }
-  last_processing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ++clouds_;
   no_ground_ += r.ground_found ? 0 : 1;
   detected_ += r.detected ? 1 : 0;
+  publish(*msg, r, to_base);
+}
 
+void CloudScorerRos::publish(const sensor_msgs::PointCloud2& msg, const CloudScore& r,
+                             const std::optional<Eigen::Isometry3f>& to_base)
+{
   // positions are published in ~base_frame when there is one, else in the cloud's frame
   const Eigen::Isometry3f out_tf = to_base ? *to_base : Eigen::Isometry3f::Identity();
-  std_msgs::Header header = msg->header;
+  std_msgs::Header header = msg.header;
   if (to_base)
     header.frame_id = base_frame_;
   ModalityScore::Ptr score(new ModalityScore);
@@ -231,7 +190,7 @@ void CloudScorerRos::cloudCallback(const sensor_msgs::PointCloud2ConstPtr& msg)
   {
     static const std::vector<Eigen::Vector3f> none;
     const auto& person = r.detected ? r.clusters[static_cast<std::size_t>(r.tracked)].cloud : none;
-    person_pub_.publish(sensor_msgs::PointCloud2::Ptr(new sensor_msgs::PointCloud2(pointsToCloud(msg->header, person))));
+    person_pub_.publish(sensor_msgs::PointCloud2::Ptr(new sensor_msgs::PointCloud2(pointsToCloud(msg.header, person))));
   }
   if (clusters_pub_.getNumSubscribers() > 0)
   {
@@ -243,7 +202,7 @@ void CloudScorerRos::cloudCallback(const sensor_msgs::PointCloud2ConstPtr& msg)
       scores.insert(scores.end(), c.cloud.size(), c.score);
     }
     clusters_pub_.publish(
-        sensor_msgs::PointCloud2::Ptr(new sensor_msgs::PointCloud2(pointsToCloud(msg->header, points, &scores))));
+        sensor_msgs::PointCloud2::Ptr(new sensor_msgs::PointCloud2(pointsToCloud(msg.header, points, &scores))));
   }
 }
 

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace reliability_fusion
 {
@@ -89,5 +91,15 @@ struct CloudScorerParameters
   /// Throws std::invalid_argument naming the first bad parameter and its range.
   void validate() const;
 };
+
+/// Every parameter of CloudScorerParameters by its name (snake_case, the nodelet's ~name; the offline
+/// tool takes --name with dashes): one list for the nodelet and the tool.
+struct CloudParameterFields
+{
+  std::vector<std::pair<std::string, float*>> numbers;
+  std::vector<std::pair<std::string, int*>> integers;
+  std::vector<std::pair<std::string, std::string*>> words;  ///< ground_method, clustering
+};
+CloudParameterFields cloudParameterFields(CloudScorerParameters& p);
 
 }  // namespace reliability_fusion

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ public:
 private:
   void connectCallback();
   void cloudCallback(const sensor_msgs::PointCloud2ConstPtr& msg);
+  /// The transform into ~base_frame (none when ~base_frame is empty); false (counted) when missing.
+  bool toBase(const std_msgs::Header& header, std::optional<Eigen::Isometry3f>& to_base);
+  void publish(const sensor_msgs::PointCloud2& msg, const CloudScore& r, const std::optional<Eigen::Isometry3f>& to_base);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   mutable std::mutex mutex_;
