@@ -19,8 +19,8 @@
   <arg name="rviz" default="false"/>
   <arg name="rviz_config" default="$(find reliability_fusion)/rviz/fusion.rviz"/>
 
-  <param name="/use_sim_time" value="true"/>
   <include file="$(find reliability_fusion)/launch/pipeline.launch">
+    <arg name="use_sim_time" value="true"/>
     <arg name="image" value="$(eval arg('image') if arg('image') else '/no_camera')"/>
     <arg name="camera" value="$(eval arg('image') != '')"/>
     <arg name="camera_info" value="$(eval arg('camera_info') if arg('camera_info') else '/no_camera_info')"/>

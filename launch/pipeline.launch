@@ -22,6 +22,8 @@
   <arg name="manager" default="reliability_manager" doc="the scorers' manager (drivers may load into it)"/>
   <arg name="fusion_manager" default="fusion_manager" doc="the fusion's own manager"/>
   <arg name="respawn" default="true" doc="restart a manager (and its nodelets) that died"/>
+  <arg name="use_sim_time" default="false" doc="true when replaying a bag with rosbag play --clock"/>
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <arg name="use_camera" value="$(eval arg('camera') and arg('image') != '')"/>
   <arg name="use_cloud" value="$(eval arg('cloud') and arg('points') != '')"/>
   <arg name="use_laser" value="$(eval arg('scan') != '')"/>
