@@ -15,6 +15,7 @@
 #include <sensor_msgs/point_cloud2_iterator.h>
 
 #include "reliability_fusion/ModalityScore.h"
+#include "rostest_harness.h"
 #include "reliability_fusion/cloud/synthetic_scene.h"
 
 using reliability_fusion::ModalityScore;
@@ -57,6 +58,7 @@ std::vector<Eigen::Vector3f> walkingScene(int k)
 struct Harness
 {
   ros::NodeHandle nh;
+  reliability_fusion::rostest::Monitor monitor{ nh };
   ros::Publisher points = nh.advertise<sensor_msgs::PointCloud2>("/lidar/points", 10);
   ros::Subscriber score_sub[2], target_sub, person_sub, diag_sub, log_sub;
   std::mutex mutex;
@@ -234,8 +236,6 @@ TEST(CloudScorerInterfaces, MalformedCloudsAndMissingTransformsAreSkippedAndCoun
 
 TEST(CloudScorerInterfaces, BadParametersRefuseToLoad)
 {
-  ros::ServiceClient load = h->nh.serviceClient<nodelet::NodeletLoad>("/manager/load_nodelet");
-  ASSERT_TRUE(load.waitForExistence(ros::Duration(10.0)));
   const std::vector<std::pair<std::string, XmlRpc::XmlRpcValue>> cases{
     { "voxel_size", XmlRpc::XmlRpcValue(-1.0) },
     { "ground_method", XmlRpc::XmlRpcValue(std::string("magic")) },
@@ -245,19 +245,8 @@ TEST(CloudScorerInterfaces, BadParametersRefuseToLoad)
   for (const auto& c : cases)
   {
     const std::string name = "/bad_cloud_" + std::to_string(k++);
-    h->nh.setParam(name + "/" + c.first, c.second);
-    nodelet::NodeletLoad srv;
-    srv.request.name = name;
-    srv.request.type = "reliability_fusion/CloudScorerNodelet";
-    const bool called = load.call(srv);
-    EXPECT_FALSE(called && srv.response.success) << c.first;
-    ros::WallDuration(0.5).sleep();
-    std::lock_guard<std::mutex> l(h->mutex);
-    bool named = false;
-    for (const auto& m : h->logs)
-      named = named || (m.find(name + ": refusing to start") != std::string::npos &&
-                        m.find("~" + c.first) != std::string::npos);
-    EXPECT_TRUE(named) << c.first;
+    EXPECT_TRUE(reliability_fusion::rostest::refusesToLoad(h->nh, h->monitor, "/manager", "reliability_fusion/CloudScorerNodelet", name, c.first,
+                                                           c.second, "~" + c.first));
   }
 }
 

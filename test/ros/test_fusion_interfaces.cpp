@@ -22,6 +22,7 @@
 #include <rosgraph_msgs/Log.h>
 
 #include "reliability_fusion/FusedScore.h"
+#include "rostest_harness.h"
 #include "reliability_fusion/FusionConfig.h"
 #include "reliability_fusion/ModalityScore.h"
 #include "reliability_fusion/fusion/fusion_core.h"
@@ -39,12 +40,11 @@ struct Harness
 {
   ros::NodeHandle nh;
   ros::Publisher clock_pub, camera_pub, cloud_pub;
-  ros::Subscriber fused_subs[2], diag_sub, rosout_sub;
+  ros::Subscriber fused_subs[2];
   std::mutex mutex;
   std::condition_variable cv;
   std::vector<FusedScore::ConstPtr> fused[2];
-  std::map<std::string, diagnostic_msgs::DiagnosticStatus> diagnostics;  // latest per status name
-  std::vector<rosgraph_msgs::Log> logs;
+  reliability_fusion::rostest::Monitor monitor{ nh };
   ros::Time now;
   std::vector<double> camera_sent, cloud_sent;  // valid scores sent in the consistency test
 
@@ -62,16 +62,6 @@ struct Harness
                                                  cv.notify_all();
                                                });
     }
-    diag_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
-        "/diagnostics", 100, [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
-          std::lock_guard<std::mutex> l(mutex);
-          for (const auto& s : m->status)
-            diagnostics[s.name] = s;
-        });
-    rosout_sub = nh.subscribe<rosgraph_msgs::Log>("/rosout", 1000, [this](const rosgraph_msgs::Log::ConstPtr& m) {
-      std::lock_guard<std::mutex> l(mutex);
-      logs.push_back(*m);
-    });
   }
 
   bool connected()
@@ -138,37 +128,17 @@ struct Harness
   // The newest diagnostics status of an instance ("fusion" task).
   bool status(int i, diagnostic_msgs::DiagnosticStatus& out)
   {
-    std::lock_guard<std::mutex> l(mutex);
-    for (const auto& kv : diagnostics)
-    {
-      if (kv.first.find(std::string(i == 0 ? "fusion_nodelet" : "fusion_node") + ": fusion") != std::string::npos)
-      {
-        out = kv.second;
-        return true;
-      }
-    }
-    return false;
+    return monitor.status(std::string(i == 0 ? "fusion_nodelet" : "fusion_node") + ": fusion", out);
   }
 
-  std::size_t logsContaining(const std::string& a, const std::string& b)
-  {
-    std::lock_guard<std::mutex> l(mutex);
-    std::size_t n = 0;
-    for (const auto& m : logs)
-      if (m.msg.find(a) != std::string::npos && m.msg.find(b) != std::string::npos)
-        ++n;
-    return n;
-  }
+  std::size_t logsContaining(const std::string& a, const std::string& b) { return monitor.logsContaining(a, b); }
 };
 
 Harness* h = nullptr;
 
 std::string value(const diagnostic_msgs::DiagnosticStatus& s, const std::string& key)
 {
-  for (const auto& kv : s.values)
-    if (kv.key == key)
-      return kv.value;
-  return "<missing " + key + ">";
+  return reliability_fusion::rostest::valueOf(s, key);
 }
 
 const reliability_fusion::ModalityState& state(const FusedScore& f, const std::string& name)
@@ -606,41 +576,21 @@ TEST(FusionInterfaces, BadParametersRefuseToLoad)
     { "modalities", "[camera, camera]", "~modalities = ['camera', 'camera'] is out of range" },
     { "queue_size", "0", "~queue_size = 0 is out of range: ~queue_size must be an integer in [1, 10000]" },
   };
-  ros::ServiceClient load = h->nh.serviceClient<nodelet::NodeletLoad>("/manager/load_nodelet");
-  ASSERT_TRUE(load.waitForExistence(ros::Duration(10.0)));
   int k = 0;
   for (const auto& c : cases)
   {
     SCOPED_TRACE(c.param + " = " + c.yaml);
     const std::string name = "/bad_" + std::to_string(k++);
-    // set the parameter through the YAML parser, as a launch file would
+    // the value through the YAML parser, as a launch file would set it
     const std::string set = "rosparam set " + name + "/" + c.param + " \"" + c.yaml + "\"";
     ASSERT_EQ(std::system(set.c_str()), 0) << set;
-    nodelet::NodeletLoad srv;
-    srv.request.name = name;
-    srv.request.type = "reliability_fusion/FusionNodelet";
-    // the manager's service fails (returns false) when the nodelet does not load
-    const bool called = load.call(srv);
-    EXPECT_FALSE(called && srv.response.success) << "the nodelet loaded with a bad " << c.param;
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(3.0);
-    while (h->logsContaining(name + ": refusing to start: ", c.message) == 0 && ros::WallTime::now() < deadline)
-      ros::WallDuration(0.05).sleep();
-    EXPECT_EQ(h->logsContaining(name + ": refusing to start: ", c.message), 1u);
-
-    // the plain node: exit status 1 and the same message (`timeout`: a node that starts is a failure)
-    const std::string node = name + "_node";
-    const std::string set_node = "rosparam set " + node + "/" + c.param + " \"" + c.yaml + "\"";
-    ASSERT_EQ(std::system(set_node.c_str()), 0) << set_node;
-    const std::string cmd = std::string("timeout 20 '") + FUSION_NODE_EXECUTABLE + "' __name:=" + node.substr(1) + " 2>&1";
-    FILE* p = ::popen(cmd.c_str(), "r");
-    ASSERT_NE(p, nullptr);
-    std::string output;
-    char buf[512];
-    while (std::fgets(buf, sizeof(buf), p))
-      output += buf;
-    const int status = ::pclose(p);
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << output;
-    EXPECT_NE(output.find(c.message), std::string::npos) << output;
+    XmlRpc::XmlRpcValue v;
+    ASSERT_TRUE(h->nh.getParam(name + "/" + c.param, v));
+    EXPECT_TRUE(reliability_fusion::rostest::refusesToLoad(h->nh, h->monitor, "/manager",
+                                                           "reliability_fusion/FusionNodelet", name, c.param, v,
+                                                           c.message));
+    EXPECT_TRUE(reliability_fusion::rostest::nodeRefuses(FUSION_NODE_EXECUTABLE, name + "_node", c.param, c.yaml,
+                                                         c.message));
   }
   // and the nodelet and node that loaded with good parameters are still publishing
   ASSERT_TRUE(h->step());

@@ -16,6 +16,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "reliability_fusion/ModalityScore.h"
+#include "rostest_harness.h"
 #include "reliability_fusion/laser/synthetic_scan.h"
 
 using reliability_fusion::ModalityScore;
@@ -49,6 +50,7 @@ sensor_msgs::LaserScan::Ptr walkingScan(int k, const ros::Time& stamp, const std
 struct Harness
 {
   ros::NodeHandle nh;
+  reliability_fusion::rostest::Monitor monitor{ nh };
   ros::Publisher scans = nh.advertise<sensor_msgs::LaserScan>("/laser/scan", 10);
   ros::Subscriber score_sub[2], target_sub, segments_sub, markers_sub, diag_sub, log_sub;
   std::mutex mutex;
@@ -271,8 +273,6 @@ TEST(LaserScorerInterfaces, AMissingTransformPublishesWithoutPosition)
 
 TEST(LaserScorerInterfaces, BadParametersRefuseToLoad)
 {
-  ros::ServiceClient load = h->nh.serviceClient<nodelet::NodeletLoad>("/manager/load_nodelet");
-  ASSERT_TRUE(load.waitForExistence(ros::Duration(10.0)));
   XmlRpc::XmlRpcValue short_list;
   short_list[0] = 1.0;
   short_list[1] = 2.0;
@@ -286,14 +286,8 @@ TEST(LaserScorerInterfaces, BadParametersRefuseToLoad)
   for (const auto& c : cases)
   {
     const std::string name = "/bad_laser_" + std::to_string(k++);
-    h->nh.setParam(name + "/" + c.first, c.second);
-    nodelet::NodeletLoad srv;
-    srv.request.name = name;
-    srv.request.type = "reliability_fusion/LaserScorerNodelet";
-    const bool called = load.call(srv);
-    EXPECT_FALSE(called && srv.response.success) << c.first;
-    ros::WallDuration(0.5).sleep();
-    EXPECT_TRUE(h->logged(name + ": refusing to start: ~" + c.first)) << c.first;
+    EXPECT_TRUE(reliability_fusion::rostest::refusesToLoad(h->nh, h->monitor, "/manager", "reliability_fusion/LaserScorerNodelet", name, c.first,
+                                                           c.second, "~" + c.first));
   }
 }
 
