@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes data/demo_scores.csv: the thesis' setting in 560 frames at 15 Hz (method.md section 7).
+"""Writes data/demo_scores.csv: the thesis' setting in 560 frames at 15 Hz (docs/method.md section 7).
 
 camera: the RGB-like modality of the thesis' shape: nothing detected (empty cells) for frames
         0-149, unstable (0.3-0.9, uniform) for 150-299, stable and high (0.9 +- 0.02) after 300.

@@ -1,4 +1,4 @@
-// The point-cloud modality (issue 5): region of interest, voxel grid, ground removal, clustering,
+// The point-cloud modality: region of interest, voxel grid, ground removal, clustering,
 // splitting of side-by-side people, a geometric person-likeness score per cluster, and a
 // single-person tracker. ROS-free; the steps are in src/cloud/ (one file each), PCL only inside
 // pcl_backend.cpp (the API takes plain points).

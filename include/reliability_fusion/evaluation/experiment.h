@@ -105,7 +105,7 @@ struct Evaluation
   std::size_t noiseIndex(double q) const;
 };
 
-/// The grid of issue 7: p in {1, 2} x every readable condition of Table 2 x theta {0.65, 0.75, 0.85}
+/// The grid: p in {1, 2} x every readable condition of Table 2 x theta {0.65, 0.75, 0.85}
 /// x W {5, 10} x prior {(0.5, 0.05), (0.2, 0.05), (0.6, 0.05)}.
 std::vector<Configuration> evaluationGrid(const ThesisTable& table);
 /// The configuration of a readable Table 2 row.

@@ -1,4 +1,4 @@
-// FusedScore -> rviz markers (issue 6): the conversion behind ReliabilityMarkersNodelet.
+// FusedScore -> rviz markers: the conversion behind ReliabilityMarkersNodelet.
 #pragma once
 
 #include <visualization_msgs/MarkerArray.h>

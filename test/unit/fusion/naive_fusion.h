@@ -1,4 +1,4 @@
-// A direct, deliberately naive implementation of method.md sections 1-5: every window is
+// A direct, deliberately naive implementation of docs/method.md sections 1-5: every window is
 // recomputed from scratch at every step. Independent of FusionCore; used by the tests as a
 // reference and by the benchmark as the baseline.
 #pragma once
