@@ -12,7 +12,7 @@ function(rf_unit_test name module)
 endfunction()
 
 foreach(t test_windowed_statistics test_fusion_parameters test_inverse_variance_fusion test_estimators
-          test_levels test_modality_channel test_fusion_core test_position_fusion)
+          test_levels test_modality_channel test_fusion_core test_fusion_core_rules test_position_fusion)
   rf_unit_test(${t} fusion reliability_fusion_core)
 endforeach()
 rf_unit_test(test_robot_mode fusion reliability_fusion_simulation)
