@@ -15,6 +15,10 @@
   <arg name="start" default="0" doc="s into the bag"/>
   <arg name="duration" default="" doc="s to play (empty: to the end)"/>
   <arg name="delay" default="3" doc="s before the bag starts (the nodelets load)"/>
+  <arg name="timeout" default="" doc="the fusion's staleness timeout in s (empty: config/fusion.yaml's); a bag recorded
+       with a latency (stamps older than the record time) needs the latency on top"/>
+  <arg name="static_tf" default="" doc="'x y z qx qy qz qw parent child': one static transform to publish
+       (scripts/view-bag: a floor frame for a bag without tf)"/>
   <arg name="record" default="" doc="write every FusedScore to this CSV"/>
   <arg name="rviz" default="false"/>
   <arg name="rviz_config" default="$(find reliability_fusion)/rviz/fusion.rviz"/>
@@ -30,7 +34,10 @@
     <arg name="base_frame" value="$(arg base_frame)"/>
     <arg name="tf" value="$(arg tf)"/>
     <arg name="output_frame" value="$(arg output_frame)"/>
+    <arg name="timeout" value="$(arg timeout)"/>
   </include>
+  <node if="$(eval arg('static_tf') != '')" pkg="tf2_ros" type="static_transform_publisher" name="ground_frame"
+        args="$(arg static_tf)"/>
   <node pkg="rosbag" type="play" name="play" required="true"
         args="$(eval '--clock -q -d %s -r %s -s %s %s %s' % (arg('delay'), arg('rate'), arg('start'), ('-u %s' % arg('duration')) if arg('duration') else '', arg('bag')))"/>
   <node if="$(eval arg('record') != '')" pkg="reliability_fusion" type="record_fused.py" name="record"

@@ -23,6 +23,7 @@
   <arg name="fusion_manager" default="fusion_manager" doc="the fusion's own manager"/>
   <arg name="respawn" default="true" doc="restart a manager (and its nodelets) that died"/>
   <arg name="use_sim_time" default="false" doc="true when replaying a bag with rosbag play --clock"/>
+  <arg name="timeout" default="" doc="the fusion's (and the markers') staleness timeout in s (empty: fusion_params' value)"/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <arg name="use_camera" value="$(eval arg('camera') and arg('image') != '')"/>
   <arg name="use_cloud" value="$(eval arg('cloud') and arg('points') != '')"/>
@@ -60,4 +61,8 @@
   <param name="/fusion/modalities" value="$(eval ','.join([m for m, on in (('camera', arg('use_camera')),
          ('cloud', arg('use_cloud')), ('laser', arg('use_laser'))) if on]))"/>
   <param name="/fusion/output_frame" value="$(arg output_frame)"/>
+  <group if="$(eval arg('timeout') != '')">
+    <param name="/fusion/timeout" type="double" value="$(arg timeout)"/>
+    <param name="/markers/timeout" type="double" value="$(arg timeout)"/>
+  </group>
 </launch>

@@ -24,6 +24,35 @@ import laser_eval as le  # noqa: E402
 L2 = 1e-3  # ridge on the standardised weights (the bias is free)
 
 
+
+def usage_or_exit(count):
+    """--help prints what this script is for; a wrong number of arguments is exit status 2."""
+    if any(a in ("-h", "--help") for a in sys.argv[1:]):
+        print(HELP)
+        sys.exit(0)
+    if len(sys.argv) - 1 != count:
+        print("%s: %d arguments expected (see --help)" % (os.path.basename(sys.argv[0]), count), file=sys.stderr)
+        sys.exit(2)
+
+
+HELP = """The laser scorer's leg model, fitted on the leg_tracker recordings (see scripts/calibrate-laser):
+  1. leg weights: a class-balanced, L2-regularised logistic regression of the segment terms
+     (score_scans --segments: legFeatureVector) of labelled legs against every segment of the
+     empty-room scans;
+  2. pair and single weights: the same regression of the person candidates (score_scans
+     --people, with the leg weights of step 1) that are labelled people against every candidate
+     of the empty rooms, so that a score is P(person | candidate) at equal priors;
+  3. track weights: a logistic regression, at the natural frequencies of the training
+     recordings, of the confirmed tracks (score_scans --tracks: smoothed candidate logit S,
+     distance moved M) that follow a labelled person against those of the empty rooms: the
+     score the scorer reports;
+  4. the reliability tables of the reported score and of the candidates, on the training and
+     the held-out recordings.
+Deterministic (Newton iterations from zero): the same data give the same numbers.
+
+usage: /usr/bin/python3 scripts/laser_calibration.py SCORE_SCANS DATA OUT REPO INSTALL(0|1)
+       (scripts/calibrate-laser calls it)"""
+
 def fit_logistic(X, y, standardise=True, balanced=True, iterations=60):
     """Logistic regression by Newton's method, classes weighted to equal priors when balanced;
     returns weights for X's columns."""
@@ -177,6 +206,7 @@ def reliability_table(y, s, title, balanced):
 
 
 def main():
+    usage_or_exit(5)
     tool, data, out, repo, install = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5] == "1"
     os.makedirs(out, exist_ok=True)
     print("1. leg weights from the segments (model-independent terms)")

@@ -105,3 +105,9 @@ def candidate_label(c, matched, people):
 
 def in_label_arc(x, y):
     return abs(math.degrees(math.atan2(y, x))) <= LABEL_FOV_DEG and math.hypot(x, y) <= LABEL_RANGE
+
+
+if __name__ == "__main__":
+    print("laser_eval.py: the shared part of scripts/calibrate-laser and scripts/measure-laser (a module, not a\n"
+          "command): the leg_tracker recordings, score_scans runs on them, their labels and the matching of\n"
+          "labelled legs to segments and people.")

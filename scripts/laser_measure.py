@@ -22,6 +22,32 @@ import laser_eval as le  # noqa: E402
 ARC = ["--fov-min", str(-le.LABEL_FOV_DEG), "--fov-max", str(le.LABEL_FOV_DEG), "--fov-range", str(le.LABEL_RANGE)]
 
 
+
+def usage_or_exit(count):
+    """--help prints what this script is for; a wrong number of arguments is exit status 2."""
+    if any(a in ("-h", "--help") for a in sys.argv[1:]):
+        print(HELP)
+        sys.exit(0)
+    if len(sys.argv) - 1 != count:
+        print("%s: %d arguments expected (see --help)" % (os.path.basename(sys.argv[0]), count), file=sys.stderr)
+        sys.exit(2)
+
+
+HELP = """The laser scorer measured on the leg_tracker recordings (see scripts/measure-laser): score_scans
+with its defaults on every recording, and
+  - the demo (people walking around a stationary robot): how the reported person follows
+    someone walking, and a plot of the track over the scans;
+  - negative_2.bag (empty rooms, a moving robot): scans with a person reported above 0.5;
+  - the annotated positive_*_extracted.bag: the share of annotated scans whose reported person
+    is within 0.5 m of an annotated person (two legs within 0.8 m: their midpoint; a leg alone:
+    itself).
+The annotations cover leg_tracker's extraction arc (+-15 degrees, 5 m): the headline figures
+give the scorer that arc as its field of view (fov_min/max_deg, fov_range), as a robot's safety
+field would; figures with the whole 270-degree scan as the field are printed beside them.
+
+usage: /usr/bin/python3 scripts/laser_measure.py SCORE_SCANS DATA OUT
+       (scripts/measure-laser calls it)"""
+
 def scores(tool, bag, topic, out, name, extra=()):
     rows, _, _ = le.run(tool, bag, topic, os.path.join(out, name), list(extra) + ["--tracks", os.path.join(out, name + "_tracks.csv")])
     return rows
@@ -152,6 +178,7 @@ def plot(rows, person, bag, path, window=40.0):
 
 
 def main():
+    usage_or_exit(3)
     tool, data, out = sys.argv[1], sys.argv[2], sys.argv[3]
     os.makedirs(out, exist_ok=True)
     report = ["Laser scorer on the leg_tracker recordings (score_scans defaults; model fitted on positives %s and"

@@ -8,7 +8,11 @@ cloud:  the simulated modality, pattern 2, mu_s = llhh, sigma_s = hhll: four pha
 Deterministic (seed 7). Usage: scripts/make_demo_scores.py > data/demo_scores.csv
 """
 import random
+import sys
 
+if len(sys.argv) > 1:
+    print(__doc__.strip())
+    sys.exit(0 if sys.argv[1] in ("-h", "--help") else 2)
 rng = random.Random(7)
 mu = {"l": 0.25, "m": 0.50, "h": 0.80}
 sigma = {"l": 0.03, "m": 0.05, "h": 0.15}

@@ -336,3 +336,7 @@ def wrap(text, width=104):
                 line = line + ("" if line in (lead, indent) else " ") + w
         out.append(line.rstrip())
     return "\n".join(out)
+
+
+if __name__ == "__main__":
+    print(__doc__.strip() + "\n\n(a module of scripts/report_prose.py, not a command)")

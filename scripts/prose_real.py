@@ -433,3 +433,7 @@ class RealTraceProse:
                   "change point, Acc / Prec / Rec / Spec; epsilon = %s: row %d %s): %s." % (
                       fq(base["eps"]), HEADLINE_ROW, four(base["data"][HEADLINE_ROW]["fused:0"]), "; ".join(bits)))
         return s
+
+
+if __name__ == "__main__":
+    print(__doc__.strip() + "\n\n(a module of scripts/report_prose.py, not a command)")

@@ -179,3 +179,7 @@ class RecommendationProse:
         return ("- Check these on the robot's own scores: run the camera scorer on a real recording and pass it "
                    "with `--modality1` (as done here for vtest.avi; label its stable part with "
                    "`scripts/label_stable.py`), and use `replay` on recorded multi-modality scores.")
+
+
+if __name__ == "__main__":
+    print(__doc__.strip() + "\n\n(a module of scripts/report_prose.py, not a command)")

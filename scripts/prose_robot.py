@@ -449,3 +449,7 @@ class RobotProse:
                           "they stay CLEAR when every sensor dies"),
                     f2(mean_of(m, "false_brake_share")), f2(max(r["false_brake_share"] for r in m)),
                     f2(mean_of(a, "false_brake_share"))))
+
+
+if __name__ == "__main__":
+    print(__doc__.strip() + "\n\n(a module of scripts/report_prose.py, not a command)")

@@ -5,12 +5,12 @@ usage: record_fused.py OUT.csv   (a ROS node: run it under roslaunch or with a m
 import csv
 import sys
 
-import rospy
-from reliability_fusion.msg import FusedScore
-
 if len(sys.argv) > 1 and sys.argv[1] in ("-h", "--help"):
     print(__doc__)
     sys.exit(0)
+
+import rospy  # noqa: E402 (after --help: it needs the workspace's environment)
+from reliability_fusion.msg import FusedScore  # noqa: E402
 out = open(sys.argv[1] if len(sys.argv) > 1 and not sys.argv[1].startswith("__") else "fused.csv", "w", newline="")
 writer = csv.writer(out)
 names = None
