@@ -10,8 +10,11 @@ namespace reliability_fusion
 {
 
 /// The x, y, z of a PointCloud2 (FLOAT32 or FLOAT64 fields, any point layout, organized or not,
-/// NaN points kept). Throws std::invalid_argument with a clear message when the cloud is empty,
-/// has no x/y/z fields, or its data size does not match width, height, point_step and row_step.
+/// NaN points kept). Every field and step is checked (in unsigned 64-bit arithmetic) before any
+/// byte is read: throws std::invalid_argument with a clear message when the cloud is empty or
+/// big-endian, has no (or two) x/y/z fields, a field of another type or outside point_step, a
+/// row_step below width * point_step, data of another size than row_step * height, or more than
+/// kMaxCloudPoints points.
 std::vector<Eigen::Vector3f> cloudToPoints(const sensor_msgs::PointCloud2& cloud);
 
 /// An unorganized FLOAT32 cloud of the points; with `intensity`, a fourth field of that value per
