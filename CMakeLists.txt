@@ -84,7 +84,7 @@ target_include_directories(reliability_fusion_camera SYSTEM PUBLIC ${OpenCV_INCL
 target_link_libraries(reliability_fusion_camera ${OpenCV_LIBS})
 target_compile_options(reliability_fusion_camera PRIVATE ${RF_WARNINGS} -Wno-deprecated-copy)
 
-# ---- cloud scorer: PCL inside src/cloud/pcl_backend.cpp only (and score_clouds' PCD reader) ----
+# ---- cloud scorer: PCL inside src/cloud/pcl_backend.cpp only (and cloud_files.cpp's PCD reader) ----
 add_library(reliability_fusion_cloud
   src/cloud/cloud_parameters.cpp
   src/cloud/pcl_backend.cpp
@@ -120,10 +120,10 @@ target_compile_options(reliability_fusion_laser PRIVATE ${RF_WARNINGS})
 
 # ---- ROS: wrappers, conversions, nodelets, nodes -------------------------------------------------
 add_library(reliability_fusion_ros src/ros/parameters.cpp src/ros/fusion_conversions.cpp src/ros/fusion_ros.cpp
-  src/ros/markers.cpp)
+  src/ros/markers.cpp src/ros/bag_check.cpp)
 add_dependencies(reliability_fusion_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 target_link_libraries(reliability_fusion_ros reliability_fusion_core reliability_fusion_visualization
-  ${catkin_LIBRARIES})
+  ${catkin_LIBRARIES} bz2)
 target_compile_options(reliability_fusion_ros PRIVATE ${RF_WARNINGS})
 
 add_library(reliability_fusion_camera_ros src/ros/camera_scorer_ros.cpp)

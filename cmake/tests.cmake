@@ -28,7 +28,7 @@ rf_unit_test(test_reliability_colour visualization reliability_fusion_visualizat
 foreach(t test_person_detector test_ssd_detector test_person_tracker test_camera_scorer)
   rf_unit_test(${t} camera reliability_fusion_camera)
 endforeach()
-foreach(t test_cloud_scorer test_cloud_steps test_cloud_tracker test_synthetic_scene)
+foreach(t test_cloud_scorer test_cloud_steps test_cloud_tracker test_synthetic_scene test_cloud_files)
   rf_unit_test(${t} cloud reliability_fusion_cloud)
 endforeach()
 
@@ -48,6 +48,15 @@ target_link_libraries(test_score_scans reliability_fusion_laser ${catkin_LIBRARI
 add_dependencies(test_score_scans score_scans)
 target_compile_options(test_score_scans PRIVATE ${RF_WARNINGS})
 target_compile_definitions(test_score_scans PRIVATE SCORE_SCANS_EXECUTABLE="$<TARGET_FILE:score_scans>")
+catkin_add_gtest(test_score_clouds test/ros/test_score_clouds.cpp)
+target_link_libraries(test_score_clouds reliability_fusion_cloud_ros ${catkin_LIBRARIES})
+add_dependencies(test_score_clouds score_clouds)
+target_compile_options(test_score_clouds PRIVATE ${RF_WARNINGS})
+target_compile_definitions(test_score_clouds PRIVATE SCORE_CLOUDS_EXECUTABLE="$<TARGET_FILE:score_clouds>")
+# The conversions and the serialized-message checks (no master).
+catkin_add_gtest(test_conversions test/ros/test_conversions.cpp)
+target_link_libraries(test_conversions reliability_fusion_cloud_ros ${catkin_LIBRARIES} gtest_main)
+target_compile_options(test_conversions PRIVATE ${RF_WARNINGS})
 
 # rf_rostest(NAME LAUNCH LIBRARY...): test/ros/NAME.cpp run by test/ros/LAUNCH.
 function(rf_rostest name launch)

@@ -2,25 +2,30 @@
 // (the tracker runs across them; --each: independent snapshots), or on a bag topic; one CSV row per
 // cloud:
 //   stamp,detected,score,x,y,z,points   (the tracked person's centroid in the cloud's own frame)
-// Reads PCD (PCL's reader: the second translation unit with PCL, kept apart from the nodelet),
-// KITTI velodyne .bin and nuScenes .pcd.bin.
+// Reads PCD (the header checked, then PCL's reader: cloud_files.h), KITTI velodyne .bin and
+// nuScenes .pcd.bin. Any input is scored or ends in exit status 2 with one line on stderr naming the
+// file and what is wrong (the limits are cloud_files.h's and bag_input.h's; docs/tools.md).
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
-#include <optional>
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <new>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <pcl/io/pcd_io.h>
-#include <pcl/point_types.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <sensor_msgs/PointCloud2.h>
 
 #include "reliability_fusion/cloud/cloud_files.h"
 #include "reliability_fusion/cloud/cloud_scorer.h"
-#include "reliability_fusion/ros/cloud_scorer_ros.h"
+#include "reliability_fusion/ros/bag_input.h"
+#include "reliability_fusion/ros/conversions.h"
 
 using namespace reliability_fusion;
 
@@ -48,8 +53,15 @@ void usage()
                "  --clustering grid|euclidean  --ground-method ransac|height_band\n"
                "  --NAME VALUE            any numeric parameter, NAME with '-' for '_' (e.g. --max-range 30,\n"
                "                          --ground-max-tilt-deg 30, --start-score 0.5, --lost-clouds 5)\n"
-               "  --help\n";
+               "  --help\n"
+               "Exit status: 0 scored, 2 a bad argument or an unusable input (one line on stderr). Clouds of\n"
+               "more than 10^7 points or 1 GiB are refused; malformed bag clouds are skipped and counted.\n";
 }
+
+struct Usage : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
 
 struct Options
 {
@@ -120,8 +132,29 @@ bool parseTransform(const std::string& v, std::optional<Eigen::Isometry3f>& out)
   return true;
 }
 
-// Parses the command line into `o`; returns 0 to go on, else the exit status (1 after --help).
-int parseArguments(int argc, char** argv, Options& o)
+// "--NAME VALUE" of a numeric parameter, range-checked before the cast.
+void setNumber(const std::string& option, const std::string& v, float* f, int* i)
+{
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !std::isfinite(d))
+    throw Usage("option " + option + ": '" + v + "' is not a finite number");
+  if (f)
+  {
+    if (std::fabs(d) > FLT_MAX)
+      throw Usage("option " + option + ": '" + v + "' is out of range");
+    *f = static_cast<float>(d);
+  }
+  else
+  {
+    if (d != std::floor(d) || std::fabs(d) > 1e9)
+      throw Usage("option " + option + ": '" + v + "' is not an integer");
+    *i = static_cast<int>(d);
+  }
+}
+
+// Parses the command line into `o`; false after --help. Throws Usage.
+bool parseArguments(int argc, char** argv, Options& o)
 {
   auto floats = floatOptions(o.p);
   auto ints = intOptions(o.p);
@@ -129,10 +162,7 @@ int parseArguments(int argc, char** argv, Options& o)
   {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h")
-    {
-      usage();
-      return 1;
-    }
+      return false;
     if (a == "--each")
     {
       o.each = true;
@@ -144,14 +174,8 @@ int parseArguments(int argc, char** argv, Options& o)
       continue;
     }
     if (i + 1 >= argc)
-    {
-      std::cerr << "score_clouds: option " << a << " needs a value\n";
-      return 2;
-    }
+      throw Usage("option " + a + " needs a value");
     const std::string name = a.substr(2), v = argv[++i];
-    char* end = nullptr;
-    const double d = std::strtod(v.c_str(), &end);
-    const bool number = !v.empty() && *end == '\0';
     if (name == "up-axis")
     {
       o.up_auto = v == "auto";
@@ -167,30 +191,25 @@ int parseArguments(int argc, char** argv, Options& o)
     else if (name == "transform")
     {
       if (!parseTransform(v, o.sensor_to_base))
-      {
-        std::cerr << "score_clouds: --transform wants x,y,z,yaw,pitch,roll (m, degrees), not '" << v << "'\n";
-        return 2;
-      }
+        throw Usage("--transform wants x,y,z,yaw,pitch,roll (m, degrees), not '" + v + "'");
     }
-    else if (!floats.count(name) && !ints.count(name))
-    {
-      std::cerr << "score_clouds: unknown option " << a << " (see --help)\n";
-      return 2;
-    }
-    else if (!number)
-    {
-      std::cerr << "score_clouds: option " << a << ": '" << v << "' is not a number\n";
-      return 2;
-    }
-    else if (floats.count(name)) *floats[name] = static_cast<float>(d);
-    else *ints[name] = static_cast<int>(d);
+    else if (floats.count(name)) setNumber(a, v, floats[name], nullptr);
+    else if (ints.count(name)) setNumber(a, v, nullptr, ints[name]);
+    else throw Usage("unknown option " + a + " (see --help)");
   }
   if (o.files.empty() == o.bag_file.empty() || (!o.bag_file.empty() && o.topic.empty()))
+    throw Usage("give cloud files, or --bag FILE --topic TOPIC");
+  if (!o.format.empty() && o.format != "pcd" && o.format != "kitti" && o.format != "nuscenes")
+    throw Usage("unknown --format '" + o.format + "' (pcd, kitti or nuscenes)");
+  try
   {
-    std::cerr << "score_clouds: give cloud files, or --bag FILE --topic TOPIC\n";
-    return 2;
+    o.p.validate();
   }
-  return 0;
+  catch (const std::invalid_argument& e)
+  {
+    throw Usage(e.what());
+  }
+  return true;
 }
 
 // One CSV row per cloud on stdout, one per cluster in the clusters file.
@@ -198,19 +217,18 @@ class Reporter
 {
 public:
   explicit Reporter(const std::string& clusters_file)
-    : cf_(clusters_file.empty() ? nullptr : std::fopen(clusters_file.c_str(), "w"))
+    : cf_(clusters_file.empty() ? nullptr : std::fopen(clusters_file.c_str(), "w"), &closeFile)
   {
     if (!clusters_file.empty() && !cf_)
-      throw std::runtime_error("cannot write '" + clusters_file + "'");
+      throw Usage("cannot write '" + clusters_file + "'");
     if (cf_)
-      std::fprintf(cf_, "cloud,x,y,z,top,bottom,width,extent,points,score,range,azimuth,head_ratio,likeness,tracked,hidden_below,top_cut,torso\n");
+      std::fprintf(cf_.get(), "cloud,x,y,z,top,bottom,width,extent,points,score,range,azimuth,head_ratio,likeness,tracked,hidden_below,top_cut,torso\n");
     std::printf("stamp,detected,score,x,y,z,points\n");
   }
-  ~Reporter()
+  std::size_t scored() const { return scored_; }
+  void summary(const std::string& extra) const
   {
-    if (cf_)
-      std::fclose(cf_);
-    std::cerr << "score_clouds: " << scored_ << " clouds, ground found in " << grounded_ << "\n";
+    std::cerr << "score_clouds: " << scored_ << " clouds, ground found in " << grounded_ << extra << "\n";
   }
   void report(const std::string& stamp, std::size_t k, const CloudScore& r)
   {
@@ -226,14 +244,20 @@ public:
     for (std::size_t i = 0; i < r.clusters.size(); ++i)
     {
       const ClusterScore& c = r.clusters[i];
-      std::fprintf(cf_, "%zu,%.3f,%.3f,%.3f,%.2f,%.2f,%.2f,%.2f,%d,%.4f,%.2f,%.1f,%.2f,%.4f,%d,%.2f,%d,%.2f\n", k, c.centroid.x(),
-                   c.centroid.y(), c.centroid.z(), c.top, c.bottom, c.width, c.extent, c.points, c.score, c.range,
-                   c.azimuth_deg, c.head_ratio, c.likeness, static_cast<int>(i) == r.tracked ? 1 : 0, c.hidden_below, c.top_cut ? 1 : 0, c.torso);
+      std::fprintf(cf_.get(), "%zu,%.3f,%.3f,%.3f,%.2f,%.2f,%.2f,%.2f,%d,%.4f,%.2f,%.1f,%.2f,%.4f,%d,%.2f,%d,%.2f\n", k,
+                   c.centroid.x(), c.centroid.y(), c.centroid.z(), c.top, c.bottom, c.width, c.extent, c.points, c.score,
+                   c.range, c.azimuth_deg, c.head_ratio, c.likeness, static_cast<int>(i) == r.tracked ? 1 : 0,
+                   c.hidden_below, c.top_cut ? 1 : 0, c.torso);
     }
   }
 
 private:
-  FILE* cf_;
+  static void closeFile(FILE* f)
+  {
+    if (f)
+      std::fclose(f);
+  }
+  std::unique_ptr<FILE, void (*)(FILE*)> cf_;
   std::size_t scored_ = 0, grounded_ = 0;
 };
 
@@ -242,16 +266,7 @@ std::vector<Eigen::Vector3f> readCloudFile(const std::string& path, const std::s
   const std::string format = forced_format.empty() ? cloudFormatFromName(path) : forced_format;
   if (format == "kitti" || format == "nuscenes")
     return readBinaryCloud(path, floatsPerPoint(format));
-  if (format != "pcd" && !format.empty())
-    throw std::invalid_argument("unknown --format '" + format + "' (pcd, kitti or nuscenes)");
-  pcl::PointCloud<pcl::PointXYZ> cloud;
-  if (pcl::io::loadPCDFile(path, cloud) < 0)
-    throw std::runtime_error("cannot read '" + path + "' as PCD");
-  std::vector<Eigen::Vector3f> points;
-  points.reserve(cloud.size());
-  for (const auto& q : cloud)
-    points.emplace_back(q.x, q.y, q.z);
-  return points;
+  return readPcdFile(path);  // .pcd, or a name that says nothing
 }
 
 int scoreFiles(const Options& o, Reporter& out)
@@ -259,34 +274,44 @@ int scoreFiles(const Options& o, Reporter& out)
   CloudScorer scorer(o.p);
   for (std::size_t k = 0; k < o.files.size(); ++k)
   {
-    std::vector<Eigen::Vector3f> points;
+    const std::vector<Eigen::Vector3f> points = readCloudFile(o.files[k], o.format);
+    if (o.each)
+      scorer.reset();
+    CloudScore r;
     try
     {
-      points = readCloudFile(o.files[k], o.format);
+      r = scorer.process(points, o.sensor_to_base);
     }
     catch (const std::exception& e)
     {
-      std::cerr << "score_clouds: " << e.what() << "\n";
-      return 2;
+      throw std::runtime_error("'" + o.files[k] + "': " + e.what());
     }
-    if (o.each)
-      scorer.reset();
-    out.report(std::to_string(k), k, scorer.process(points, o.sensor_to_base));
+    out.report(std::to_string(k), k, r);
   }
+  out.summary("");
   return 0;
 }
 
 int scoreBag(Options o, Reporter& out)
 {
+  rosbag::Bag bag;
+  openBag(bag, o.bag_file, o.topic);
+  checkBagTopic(bag, o.bag_file, o.topic, "sensor_msgs/PointCloud2");
   auto scorer = std::make_unique<CloudScorer>(o.p);
-  rosbag::Bag bag(o.bag_file, rosbag::bagmode::Read);
-  rosbag::View view(bag, rosbag::TopicQuery(o.topic));
-  std::size_t k = 0;
-  for (const rosbag::MessageInstance& m : view)
+  std::size_t k = 0, skipped = 0;
+  std::string skips, first;  // the first malformed clouds: said with the summary (one line on failure)
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(o.topic)))
   {
-    const auto cloud = m.instantiate<sensor_msgs::PointCloud2>();
-    if (!cloud)
-      continue;
+    sensor_msgs::PointCloud2::ConstPtr cloud;
+    try
+    {
+      cloud = readCheckedMessage<sensor_msgs::PointCloud2>(m, checkSerializedPointCloud2);
+    }
+    catch (const std::exception& e)
+    {
+      throw std::runtime_error(o.bag_file + ": message " + std::to_string(k + skipped) + " on " + o.topic + ": " +
+                               e.what());
+    }
     std::vector<Eigen::Vector3f> points;
     try
     {
@@ -294,7 +319,10 @@ int scoreBag(Options o, Reporter& out)
     }
     catch (const std::invalid_argument& e)
     {
-      std::cerr << "score_clouds: skipped a cloud: " << e.what() << "\n";
+      if (skipped++ < 5)
+        skips += "score_clouds: " + o.bag_file + ": skipped cloud " + std::to_string(k + skipped - 1) + ": " + e.what() + "\n";
+      if (first.empty())
+        first = e.what();
       continue;
     }
     if (o.up_auto)
@@ -311,7 +339,10 @@ int scoreBag(Options o, Reporter& out)
     out.report(stamp, k++, scorer->process(points, o.sensor_to_base));
   }
   if (k == 0)
-    std::cerr << "score_clouds: no sensor_msgs/PointCloud2 on " << o.topic << " in " << o.bag_file << "\n";
+    throw std::runtime_error(o.bag_file + ": no usable sensor_msgs/PointCloud2 on " + o.topic + " (" +
+                             std::to_string(skipped) + " malformed" + (first.empty() ? "" : "; the first: " + first) + ")");
+  std::cerr << skips;
+  out.summary(", " + std::to_string(skipped) + " malformed skipped");
   return 0;
 }
 }  // namespace
@@ -319,22 +350,27 @@ int scoreBag(Options o, Reporter& out)
 int main(int argc, char** argv)
 {
   Options o;
-  const int status = parseArguments(argc, argv, o);
-  if (status != 0)
-    return status == 1 ? 0 : status;
   try
   {
-    o.p.validate();
+    if (!parseArguments(argc, argv, o))
+    {
+      usage();
+      return 0;
+    }
     Reporter out(o.clusters_file);
     return o.bag_file.empty() ? scoreFiles(o, out) : scoreBag(o, out);
   }
-  catch (const rosbag::BagException& e)
+  catch (const std::bad_alloc&)
   {
-    std::cerr << "score_clouds: " << e.what() << "\n";
+    std::cerr << "score_clouds: out of memory (an input beyond the documented limits?)\n";
   }
   catch (const std::exception& e)
   {
     std::cerr << "score_clouds: " << e.what() << "\n";
+  }
+  catch (...)
+  {
+    std::cerr << "score_clouds: unknown error\n";
   }
   return 2;
 }

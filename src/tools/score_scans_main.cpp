@@ -14,6 +14,8 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include "reliability_fusion/ros/bag_input.h"
+
 #include "reliability_fusion/laser/laser_scorer.h"
 #include "reliability_fusion/ros/laser_scorer_ros.h"
 
@@ -200,37 +202,17 @@ void writeDetails(FILE* segments, FILE* people, FILE* tracks, FILE* motion, std:
   }
 }
 
-// The topic's message type, or an error naming the file.
-void checkTopic(rosbag::Bag& bag, const Options& o)
-{
-  rosbag::View all(bag);
-  std::set<std::string> topics;
-  for (const rosbag::ConnectionInfo* c : all.getConnections())
-  {
-    topics.insert(c->topic);
-    if (c->topic == o.topic && c->datatype != "sensor_msgs/LaserScan")
-      throw Usage(o.bag + ": topic " + o.topic + " is " + c->datatype + ", not sensor_msgs/LaserScan");
-  }
-  if (!topics.count(o.topic))
-  {
-    std::string list;
-    for (const auto& t : topics)
-      list += (list.empty() ? "" : ", ") + t;
-    throw Usage(o.bag + ": no topic " + o.topic + " (topics: " + (list.empty() ? "none" : list) + ")");
-  }
-}
-
 int run(const Options& o)
 {
   rosbag::Bag bag;
   try
   {
-    bag.open(o.bag, rosbag::bagmode::Read);
-    checkTopic(bag, o);
+    openBag(bag, o.bag, o.topic);
+    checkBagTopic(bag, o.bag, o.topic, "sensor_msgs/LaserScan");
   }
-  catch (const rosbag::BagException& e)
+  catch (const std::runtime_error& e)
   {
-    throw Usage("cannot read the bag '" + o.bag + "': " + e.what());
+    throw Usage(e.what());
   }
   LaserScorer scorer(o.p);
   FILE* segments = openOutput(o.segments, std::string("scan,stamp,segment,first_beam,last_beam,x,y,points,range,width,"
@@ -242,20 +224,29 @@ int run(const Options& o)
   FILE* motion = openOutput(o.motion, "scan,stamp,valid,x,y,angle_deg,pairs,rms");
   std::printf("stamp,detected,score,x,y,z\n");
   std::size_t k = 0, scored = 0, skipped = 0, detected = 0;
+  std::string skips, first;  // the first malformed scans: said with the summary (one line on failure)
   rosbag::View view(bag, rosbag::TopicQuery(o.topic));
   try
   {
     for (const rosbag::MessageInstance& m : view)
     {
-      const auto msg = m.instantiate<sensor_msgs::LaserScan>();
-      if (!msg)
-        throw Usage(o.bag + ": a message on " + o.topic + " is not a sensor_msgs/LaserScan");
+      sensor_msgs::LaserScan::ConstPtr msg;
+      try
+      {
+        msg = readCheckedMessage<sensor_msgs::LaserScan>(m, checkSerializedLaserScan);
+      }
+      catch (const std::exception& e)
+      {
+        throw Usage(o.bag + ": message " + std::to_string(k) + " on " + o.topic + ": " + e.what());
+      }
       const PlanarScan scan = planarScanFromMessage(*msg);
       const std::string error = checkScan(scan, o.p.max_beams);
       if (!error.empty())
       {
         if (skipped++ < 5)
-          std::cerr << "score_scans: " << o.bag << ": skipped scan " << k << ": " << error << "\n";
+          skips += "score_scans: " + o.bag + ": skipped scan " + std::to_string(k) + ": " + error + "\n";
+        if (first.empty())
+          first = error;
         ++k;
         continue;
       }
@@ -278,7 +269,9 @@ int run(const Options& o)
     if (f)
       std::fclose(f);
   if (scored == 0)
-    throw Usage(o.bag + ": no usable scan on " + o.topic + " (" + std::to_string(skipped) + " malformed)");
+    throw Usage(o.bag + ": no usable scan on " + o.topic + " (" + std::to_string(skipped) + " malformed" +
+                (first.empty() ? "" : "; the first: " + first) + ")");
+  std::cerr << skips;
   std::cerr << "score_scans: " << o.bag << " " << o.topic << ": " << scored << " scans, person detected in " << detected
             << ", " << skipped << " malformed skipped\n";
   return 0;

@@ -7,9 +7,13 @@
 #include <fstream>
 #include <sstream>
 
+#include <cstring>
+#include <limits>
+
 #include <geometry_msgs/PoseArray.h>
 #include <rosbag/bag.h>
 #include <sensor_msgs/LaserScan.h>
+#include <topic_tools/shape_shifter.h>
 
 #include "reliability_fusion/laser/synthetic_scan.h"
 
@@ -23,7 +27,7 @@ struct ToolRun
 
 std::string slurp(const std::string& path)
 {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
@@ -127,7 +131,10 @@ TEST(ScoreScans, MalformedScansAreSkippedAndSaid)
   const std::string all_bad = writeBag("all_bad.bag", false, true);
   const ToolRun none = run("--bag " + all_bad + " --topic /scan");
   EXPECT_EQ(none.status, 2) << "never exit 0 having scored nothing";
-  EXPECT_NE(none.err.find(all_bad + ": no usable scan on /scan (25 malformed)"), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find(all_bad + ": no usable scan on /scan (25 malformed; the first: 3 intensities for"),
+            std::string::npos)
+      << none.err;
+  EXPECT_EQ(lines(none.err).size(), 1u) << none.err;
 }
 
 TEST(ScoreScans, HelpExitsZero)
@@ -170,6 +177,107 @@ TEST(ScoreScans, UnusableInputsExitTwoWithOneLineNamingTheFile)
     EXPECT_NE(r.err.find(c.second), std::string::npos) << c.first << " said: " << r.err;
     EXPECT_EQ(lines(r.err).size(), 1u) << c.first << " said: " << r.err;
     EXPECT_EQ(r.err.rfind("score_scans: ", 0), 0u);
+  }
+}
+
+// A bag of 25 good scans with the malformed scans `bad` in between, on /scan.
+std::string writeBagWith(const std::string& name, const std::vector<sensor_msgs::LaserScan>& bad)
+{
+  const std::string path = testing::TempDir() + name;
+  rosbag::Bag bag(path, rosbag::bagmode::Write);
+  for (int k = 0; k < 25; ++k)
+  {
+    sensor_msgs::LaserScan m = scanOf(k);
+    bag.write("/scan", m.header.stamp, m);
+    if (static_cast<std::size_t>(k) < bad.size())
+      bag.write("/scan", m.header.stamp, bad[static_cast<std::size_t>(k)]);
+  }
+  bag.close();
+  return path;
+}
+
+TEST(ScoreScans, MalformedScansOfEveryKindAreSkippedAndCounted)
+{
+  std::vector<sensor_msgs::LaserScan> bad(7, scanOf(0));
+  bad[0].ranges.resize(bad[0].ranges.size() / 2);  // fewer ranges than the angles say
+  bad[1].ranges.resize(bad[1].ranges.size() * 2);  // more
+  bad[2].angle_increment = 0.0f;
+  bad[3].angle_increment = -bad[3].angle_increment;
+  std::swap(bad[4].range_min, bad[4].range_max);  // range_min > range_max
+  bad[5].angle_max = std::numeric_limits<float>::quiet_NaN();
+  bad[6].ranges.clear();
+  sensor_msgs::LaserScan blind = scanOf(0);  // every return NaN: well formed, nobody seen
+  blind.ranges.assign(blind.ranges.size(), std::numeric_limits<float>::quiet_NaN());
+  bad.push_back(blind);
+  const std::string bag = writeBagWith("kinds.bag", bad);
+  const ToolRun r = run("--bag " + bag + " --topic /scan");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lines(r.out).size(), 1u + 25u + 1u) << "the header, 25 good scans and the all-NaN one";
+  EXPECT_NE(r.err.find("7 malformed skipped"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("skipped scan 1: "), std::string::npos) << r.err;  // the first bad one follows scan 0
+  EXPECT_NE(r.err.find("angle_increment 0 <= 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("angle_increment -"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(need 0 <= range_min <= range_max)"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos) << "no NaN in the CSV";
+}
+
+// `bytes` written as a sensor_msgs/LaserScan message, whatever they hold.
+std::string writeRawScanBag(const std::string& name, std::string bytes)
+{
+  const std::string path = testing::TempDir() + name;
+  rosbag::Bag bag(path, rosbag::bagmode::Write);
+  sensor_msgs::LaserScan good = scanOf(0);
+  bag.write("/scan", good.header.stamp, good);
+  topic_tools::ShapeShifter s;
+  s.morph(ros::message_traits::md5sum<sensor_msgs::LaserScan>(), ros::message_traits::datatype<sensor_msgs::LaserScan>(),
+          ros::message_traits::definition<sensor_msgs::LaserScan>(), "");
+  ros::serialization::IStream in(reinterpret_cast<std::uint8_t*>(&bytes[0]), static_cast<std::uint32_t>(bytes.size()));
+  s.read(in);
+  bag.write("/scan", good.header.stamp, s);
+  bag.close();
+  return path;
+}
+
+TEST(ScoreScans, CorruptMessagesAndDamagedBagsEndInExitTwo)
+{
+  sensor_msgs::LaserScan m = scanOf(1);
+  std::vector<std::uint8_t> b(ros::serialization::serializationLength(m));
+  ros::serialization::OStream out(b.data(), static_cast<std::uint32_t>(b.size()));
+  ros::serialization::serialize(out, m);
+  std::string bytes(b.begin(), b.end());
+  const std::string truncated = writeRawScanBag("truncated_scan.bag", bytes.substr(0, bytes.size() / 2));
+  const std::uint32_t huge = 0x40000000u;  // 2^30 ranges claimed
+  std::string claims = bytes;
+  claims.replace(4 + 8 + 4 + 5 + 28, 4, std::string(reinterpret_cast<const char*>(&huge), 4));
+  const std::string claiming = writeRawScanBag("claiming_scan.bag", claims);
+  const std::string good = writeBag("good_for_damage.bag");
+  std::string data = slurp(good);
+  for (std::size_t pos = 13; pos + 8 <= data.size();)  // the first index entry: 16 MB past its chunk
+  {
+    std::uint32_t header, length;
+    std::memcpy(&header, &data[pos], 4);
+    std::memcpy(&length, &data[pos + 4 + header], 4);
+    if (data.substr(pos + 4, header).find(std::string("op=\x04", 4)) != std::string::npos)
+    {
+      const std::uint32_t far = 0x00ffffffu;
+      data.replace(pos + 8 + header + 8, 4, std::string(reinterpret_cast<const char*>(&far), 4));
+      break;
+    }
+    pos += 8 + header + length;
+  }
+  const std::string damaged = testing::TempDir() + "damaged_index.bag";
+  std::ofstream(damaged, std::ios::binary) << data;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+    { truncated, truncated + ": message 1 on /scan: truncated or corrupt sensor_msgs/LaserScan" },
+    { claiming, claiming + ": message 1 on /scan: truncated or corrupt sensor_msgs/LaserScan: ranges needs 4294967296" },
+    { damaged, "cannot read the bag '" + damaged + "': chunk 0: a message offset 16777215 outside its chunk" },
+  };
+  for (const auto& c : cases)
+  {
+    const ToolRun r = run("--bag " + c.first + " --topic /scan");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find(c.second), std::string::npos) << r.err;
+    EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
   }
 }
 
