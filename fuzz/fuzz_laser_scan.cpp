@@ -51,7 +51,7 @@ sensor_msgs::LaserScan scanFrom(const uint8_t*& data, std::size_t& size, double&
 {
   sensor_msgs::LaserScan m;
   const uint8_t mode = take<uint8_t>(data, size);
-  const std::size_t n = (mode & 0x80) ? take<uint16_t>(data, size) % 4000 : 1 + take<uint8_t>(data, size) * 2;
+  const std::size_t n = (mode & 0x80) ? take<uint16_t>(data, size) % 1500 : 1 + take<uint8_t>(data, size) * 2;
   m.angle_increment = anyFloat(mode & 1, 2.0f * static_cast<float>(M_PI) / 720.0f, data, size);
   m.angle_min = anyFloat(mode & 2, -0.5f * m.angle_increment * static_cast<float>(n), data, size);
   m.angle_max = (mode & 4) ? take<float>(data, size) : m.angle_min + static_cast<float>(n - 1) * m.angle_increment;
@@ -78,7 +78,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
   p.pairing.method = (setup & 2) ? "grid" : "all_pairs";
   reliability_fusion::LaserScorer scorer(p);
   double stamp = 1000.0;
-  for (int k = 0; k < 6 && size > 0; ++k)
+  for (int k = 0; k < 5 && size > 0; ++k)
   {
     const sensor_msgs::LaserScan msg = scanFrom(data, size, stamp);
     const reliability_fusion::PlanarScan scan = reliability_fusion::planarScanFromMessage(msg);

@@ -1,4 +1,4 @@
-// Writes the seed corpora of the PCD, cloud, laser and bag harnesses into DIR/HARNESS/ (run once by
+// Writes the seed corpora of the PCD, cloud, laser, leg model and bag harnesses into DIR/HARNESS/ (run once by
 // hand; the files are committed in test/data/fuzz/): small valid inputs of every kind the readers
 // take, and the attacks of issue 13 (a huge WIDTH, a negative COUNT, a compressed PCD claiming a
 // huge size, header lines hidden after DATA, a corrupt message, a damaged bag index).
@@ -158,6 +158,9 @@ void messageSeeds()
   std::string bad = serialized(cloud(2));
   bad.replace(bad.size() - 1 - 24 - 4, 4, u32(0xfffffff0u));  // data length of 4 GiB
   write(h, "attack_cloud_huge_data_length", std::string(1, '\0') + bad);
+  std::string fields = serialized(cloud(2));
+  fields.replace(4 + 8 + 4 + 5 + 8, 4, u32(0x7fffffffu));  // 2^31 fields: score_clouds hung on it
+  write(h, "attack_cloud_field_count", std::string(1, '\0') + fields);
   std::string truncated = serialized(scan(50));
   write(h, "attack_scan_truncated", std::string(1, '\1') + truncated.substr(0, truncated.size() / 2));
 }
@@ -203,6 +206,22 @@ void bagSeeds()
     }
   }
   damageIndex(root + "/" + h + "/none.bag", root + "/" + h + "/attack_index_offset.bag");
+}
+
+void legModelSeeds()
+{
+  const std::string h = "fuzz_leg_model";
+  const std::string model =
+      "# a leg model (score_scans --model)\n"
+      "leg_weights: [-1, -3.5, -0.4, -2.6, -0.9, 10, 5.2, -0.5, -0.2, 4.5, -0.1, 1.6, -21, -0.7]\n"
+      "pair_weights: [1.1, 1.6, -0.2, -2.7, -3]\n"
+      "single_weights: [-0.6, 1]\n"
+      "track_weights: [-3.9, 1.1, 2.8, 2.4]\n";
+  write(h, "model.yaml", model);
+  write(h, "attack_extreme_weights.yaml",
+        "leg_weights: [1e4, -1e4, 1e4, -1e4, 1e4, -1e4, 1e4, -1e4, 1e4, -1e4, 1e4, -1e4, 1e4, -1e4]\n"
+        "pair_weights: [1e4, 1e4, -1e4, -1e4, 1e4]\nsingle_weights: [-1e4, 1e4]\ntrack_weights: [1e4, -1e4, 1e4, -1e4]");
+  write(h, "attack_wrong_lengths.yaml", "leg_weights: [nan, 1]\npair_weights: []\nsingle_weights: [1e39, 2]\n");
 }
 
 void conversionSeeds()
@@ -266,5 +285,6 @@ int main(int argc, char** argv)
   messageSeeds();
   bagSeeds();
   conversionSeeds();
+  legModelSeeds();
   return 0;
 }

@@ -52,6 +52,8 @@ rf_fuzzer(fuzz_cloud_conversion fuzz_cloud_conversion.cpp)
 target_link_libraries(fuzz_cloud_conversion rf_fuzz_cloud ${RF_ROS_LIBS})
 rf_fuzzer(fuzz_laser_scan fuzz_laser_scan.cpp)
 target_link_libraries(fuzz_laser_scan rf_fuzz_laser ${RF_ROS_LIBS})
+rf_fuzzer(fuzz_leg_model fuzz_leg_model.cpp)
+target_link_libraries(fuzz_leg_model rf_fuzz_laser ${RF_ROS_LIBS})
 rf_fuzzer(fuzz_bag_messages fuzz_bag_messages.cpp)
 target_link_libraries(fuzz_bag_messages rf_fuzz_cloud rf_fuzz_laser ${RF_ROS_LIBS})
 # the bag file check (src/ros/bag_check.cpp) and rosbag behind it
@@ -62,6 +64,7 @@ target_link_libraries(fuzz_bag_file rf_fuzz_bag rf_fuzz_cloud rf_fuzz_laser rosb
 add_executable(make_seeds make_seeds.cpp)
 add_dependencies(make_seeds rf_fuzz_messages)
 target_link_libraries(make_seeds rosbag_storage roslz4 bz2 ${RF_ROS_LIBS})
-foreach(t fuzz_pcd_file fuzz_cloud_conversion fuzz_laser_scan fuzz_bag_messages fuzz_bag_file make_seeds)
+foreach(t fuzz_pcd_file fuzz_cloud_conversion fuzz_laser_scan fuzz_leg_model fuzz_bag_messages fuzz_bag_file
+          make_seeds)
   target_include_directories(${t} SYSTEM PRIVATE ${RF_ROS_INCLUDES})
 endforeach()

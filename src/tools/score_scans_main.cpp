@@ -1,7 +1,8 @@
 // score_scans: the laser scorer on the sensor_msgs/LaserScan messages of a bag topic (no master),
 // one CSV row per scan on stdout: stamp,detected,score,x,y,z (the tracked person in the scan's
 // frame; empty cells when not detected). Exit 2 with a one-line message on a bad argument, an
-// unreadable bag, a missing topic or a topic of another type.
+// unreadable or damaged bag (checked before rosbag reads it: bag_input.h), a corrupt message, a
+// missing topic, a topic of another type or no usable scan; malformed scans are skipped and counted.
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -14,9 +15,9 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
-#include "reliability_fusion/ros/bag_input.h"
-
+#include "reliability_fusion/io/command_line.h"
 #include "reliability_fusion/laser/laser_scorer.h"
+#include "reliability_fusion/ros/bag_input.h"
 #include "reliability_fusion/ros/laser_scorer_ros.h"
 
 using namespace reliability_fusion;
@@ -97,6 +98,14 @@ void setOption(Options& o, const std::string& a, const std::string& v)
   }
   else if (a == "--model")
   {
+    try
+    {
+      requireRegularFile(v);  // a FIFO would block the reader
+    }
+    catch (const std::runtime_error& e)
+    {
+      throw Usage(std::string("cannot read the leg model ") + e.what());
+    }
     try
     {
       p.model = readLegModel(v);

@@ -167,6 +167,7 @@ TEST(ScoreScans, UnusableInputsExitTwoWithOneLineNamingTheFile)
     { "--bag " + bag + " --topic /scan --confirm-scans 2.5", "option --confirm-scans: '2.5' is not an integer" },
     { "--bag " + bag + " --topic /scan --frobnicate 1", "unknown option --frobnicate" },
     { "--bag " + bag + " --topic /scan --model /nonexistent.yaml", "cannot read the leg model '/nonexistent.yaml'" },
+    { "--bag " + bag + " --topic /scan --model " + testing::TempDir(), "cannot read the leg model '" + testing::TempDir() + "' is a directory" },
     { "--bag " + bag + " --topic", "option --topic needs a value" },
     { "stray --bag " + bag, "unexpected argument 'stray'" },
   };
