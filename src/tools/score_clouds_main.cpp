@@ -115,7 +115,7 @@ bool parseTransform(const std::string& v, std::optional<Eigen::Isometry3f>& out)
     const std::string item = v.substr(start, end - start);
     char* stop = nullptr;
     const double d = std::strtod(item.c_str(), &stop);
-    if (item.empty() || *stop != '\0' || !std::isfinite(d))
+    if (item.empty() || *stop != '\0' || !std::isfinite(d) || std::fabs(d) > 1e6)  // metres, degrees
       return false;
     a.push_back(static_cast<float>(d));
     start = end + 1;

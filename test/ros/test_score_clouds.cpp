@@ -214,6 +214,7 @@ TEST(ScoreClouds, HostileFilesEndInExitTwoWithOneLineNamingThem)
   expectRefused(ragged + " --format ply", "unknown --format 'ply'");
   expectRefused(empty + " --max-range 1e300", "option --max-range: '1e300' is out of range");
   expectRefused(empty + " --lost-clouds 2.5", "option --lost-clouds: '2.5' is not an integer");
+  expectRefused(empty + " --transform 1e300,0,0,0,0,0", "--transform wants x,y,z,yaw,pitch,roll");
   ::unlink(fifo.c_str());
 }
 
