@@ -171,12 +171,13 @@ std::string value(const diagnostic_msgs::DiagnosticStatus& s, const std::string&
   return "<missing " + key + ">";
 }
 
-const reliability_fusion::ModalityState& state(const FusedScore& f, const std::string& name)
+// const char*, not std::string: g++ 13+ takes the temporary string for a dangling reference.
+const reliability_fusion::ModalityState& state(const FusedScore& f, const char* name)
 {
   for (const auto& m : f.modalities)
     if (m.modality == name)
       return m;
-  throw std::runtime_error("no modality " + name);
+  throw std::runtime_error(std::string("no modality ") + name);
 }
 
 }  // namespace
