@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -25,13 +26,13 @@ private:
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     try
     {
-      for (auto& p : { std::make_pair("timeout", &style_.timeout), std::make_pair("lifetime", &style_.lifetime),
-                       std::make_pair("body_height", &style_.body_height),
-                       std::make_pair("body_radius", &style_.body_radius),
-                       std::make_pair("head_radius", &style_.head_radius),
-                       std::make_pair("modality_radius", &style_.modality_radius),
-                       std::make_pair("reliable_std", &style_.map.reliable_std),
-                       std::make_pair("robot_reliable_std", &style_.map.robot_reliable_std) })
+      // a named array, not a braced list of make_pair temporaries (g++ 13+: -Wdangling-reference)
+      const std::pair<const char*, double*> numbers[] = {
+        { "timeout", &style_.timeout }, { "lifetime", &style_.lifetime }, { "body_height", &style_.body_height },
+        { "body_radius", &style_.body_radius }, { "head_radius", &style_.head_radius },
+        { "modality_radius", &style_.modality_radius }, { "reliable_std", &style_.map.reliable_std },
+        { "robot_reliable_std", &style_.map.robot_reliable_std } };
+      for (const auto& p : numbers)
       {
         readParameter(pnh, p.first, *p.second, "a number > 0");
         if (!(*p.second > 0.0) || !std::isfinite(*p.second))
