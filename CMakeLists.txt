@@ -73,15 +73,17 @@ target_compile_options(reliability_fusion_visualization PRIVATE ${RF_WARNINGS})
 # ---- camera scorer: OpenCV only ---------------------------------------------------------------
 add_library(reliability_fusion_camera
   src/camera/person_detector.cpp
-  src/camera/person_tracker.cpp
+  src/camera/camera_tracker.cpp
+  src/camera/full_scan_worker.cpp
   src/camera/camera_scorer.cpp
   src/camera/ssd_detector.cpp
+  src/camera/image_files.cpp
   src/camera/score_video.cpp)
 # where scripts/install-deps puts the models: the workspace's models/ folder
 get_filename_component(RF_MODEL_DIR "${CATKIN_DEVEL_PREFIX}/../models" ABSOLUTE)
 target_compile_definitions(reliability_fusion_camera PRIVATE RF_MODEL_DIR="${RF_MODEL_DIR}")
 target_include_directories(reliability_fusion_camera SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(reliability_fusion_camera ${OpenCV_LIBS})
+target_link_libraries(reliability_fusion_camera reliability_fusion_io ${OpenCV_LIBS})
 target_compile_options(reliability_fusion_camera PRIVATE ${RF_WARNINGS} -Wno-deprecated-copy)
 
 # ---- cloud scorer: PCL inside src/cloud/pcl_backend.cpp only (and score_clouds' PCD reader) ----
@@ -176,7 +178,7 @@ target_link_libraries(score_clouds reliability_fusion_cloud reliability_fusion_c
 add_executable(score_scans src/tools/score_scans_main.cpp)
 target_link_libraries(score_scans reliability_fusion_laser_ros ${catkin_LIBRARIES})
 add_executable(make_demo_bag src/tools/make_demo_bag_main.cpp)
-target_link_libraries(make_demo_bag reliability_fusion_cloud_ros reliability_fusion_io ${catkin_LIBRARIES}
+target_link_libraries(make_demo_bag reliability_fusion_cloud_ros reliability_fusion_laser reliability_fusion_io ${catkin_LIBRARIES}
   ${OpenCV_LIBS})
 foreach(t replay evaluate score_video score_clouds score_scans make_demo_bag)
   target_compile_options(${t} PRIVATE ${RF_WARNINGS})

@@ -25,7 +25,8 @@ target_compile_definitions(test_replay PRIVATE
 rf_unit_test(test_scenario simulation reliability_fusion_simulation)
 rf_unit_test(test_evaluation evaluation reliability_fusion_evaluation)
 rf_unit_test(test_reliability_colour visualization reliability_fusion_visualization)
-foreach(t test_person_detector test_ssd_detector test_person_tracker test_camera_scorer)
+foreach(t test_person_detector test_ssd_detector test_camera_tracker test_full_scan_worker test_camera_scorer
+          test_score_video)
   rf_unit_test(${t} camera reliability_fusion_camera)
 endforeach()
 foreach(t test_cloud_scorer test_cloud_steps test_cloud_tracker test_synthetic_scene)
@@ -48,6 +49,12 @@ target_link_libraries(test_score_scans reliability_fusion_laser ${catkin_LIBRARI
 add_dependencies(test_score_scans score_scans)
 target_compile_options(test_score_scans PRIVATE ${RF_WARNINGS})
 target_compile_definitions(test_score_scans PRIVATE SCORE_SCANS_EXECUTABLE="$<TARGET_FILE:score_scans>")
+
+# The camera wrapper's cv_bridge conversion (no master).
+catkin_add_gtest(test_camera_image_conversion test/ros/test_camera_image_conversion.cpp)
+target_link_libraries(test_camera_image_conversion reliability_fusion_camera_ros ${catkin_LIBRARIES} gtest_main)
+add_dependencies(test_camera_image_conversion ${PROJECT_NAME}_generate_messages_cpp)
+target_compile_options(test_camera_image_conversion PRIVATE ${RF_WARNINGS})
 
 # rf_rostest(NAME LAUNCH LIBRARY...): test/ros/NAME.cpp run by test/ros/LAUNCH.
 function(rf_rostest name launch)

@@ -69,6 +69,8 @@ void CameraScorerParameters::validate() const
     throw std::invalid_argument(parameterError("max_width", std::to_string(max_width), "0 (no limit) or >= 64 px"));
   if (full_scan_every < 1)
     throw std::invalid_argument(parameterError("full_scan_every", std::to_string(full_scan_every), "an integer >= 1"));
+  if (full_scan_nice < 0 || full_scan_nice > 19)
+    throw std::invalid_argument(parameterError("full_scan_nice", std::to_string(full_scan_nice), "an integer in [0, 19]"));
   if (!(roi_margin >= 0.0 && roi_margin <= 5.0))
     throw std::invalid_argument(parameterError("roi_margin", roi_margin, "in [0, 5]"));
   if (!(close_height >= 0.0 && close_height <= 1.0))
@@ -123,133 +125,88 @@ void CameraScorerParameters::validate() const
   ssd.validate();
 }
 
-cv::Mat imageToBgr(const std::string& encoding, int width, int height, std::size_t step, const std::uint8_t* data,
-                   std::size_t size, bool* copied, bool big_endian)
+namespace
 {
-  int type = -1, code = -1, bytes = 0;
-  if (encoding == "bgr8")
+void addMembers(EnsembleDetector& ensemble, const CameraScorerParameters& p)
+{
+  for (const auto& m : splitList(p.detectors))
   {
-    type = CV_8UC3;
-    bytes = 3;
-  }
-  else if (encoding == "rgb8")
-  {
-    type = CV_8UC3;
-    bytes = 3;
-    code = cv::COLOR_RGB2BGR;
-  }
-  else if (encoding == "bgra8")
-  {
-    type = CV_8UC4;
-    bytes = 4;
-    code = cv::COLOR_BGRA2BGR;
-  }
-  else if (encoding == "rgba8")
-  {
-    type = CV_8UC4;
-    bytes = 4;
-    code = cv::COLOR_RGBA2BGR;
-  }
-  else if (encoding == "mono8")
-  {
-    type = CV_8UC1;
-    bytes = 1;
-    code = cv::COLOR_GRAY2BGR;
-  }
-  else if (encoding == "mono16")
-  {
-    type = CV_16UC1;
-    bytes = 2;
-  }
-  else
-  {
-    throw std::invalid_argument("unsupported encoding '" + encoding +
-                                "' (accepted: bgr8, rgb8, bgra8, rgba8, mono8, mono16)");
-  }
-  if (width <= 0 || height <= 0)
-  {
-    throw std::invalid_argument("empty image (" + std::to_string(width) + "x" + std::to_string(height) + ")");
-  }
-  if (step < static_cast<std::size_t>(width) * bytes || size != step * static_cast<std::size_t>(height) || !data)
-  {
-    throw std::invalid_argument("malformed image: " + std::to_string(size) + " bytes of data for " +
-                                std::to_string(width) + "x" + std::to_string(height) + " " + encoding + " with step " +
-                                std::to_string(step) + " (expected step >= " +
-                                std::to_string(static_cast<std::size_t>(width) * bytes) + " and height x step = " +
-                                std::to_string(step * static_cast<std::size_t>(height)) + ")");
-  }
-  if (bytes == 2 && step % 2 != 0)
-  {
-    throw std::invalid_argument("malformed image: mono16 step " + std::to_string(step) + " is not a multiple of 2");
-  }
-  // A header on the caller's buffer: no copy for bgr8.
-  const cv::Mat wrapped(height, width, type, const_cast<std::uint8_t*>(data), step);
-  if (copied)
-    *copied = encoding != "bgr8";
-  if (encoding == "bgr8")
-  {
-    return wrapped;
-  }
-  cv::Mat out;
-  if (encoding == "mono16")
-  {
-    cv::Mat sixteen = wrapped;
-    const std::uint16_t probe = 1;
-    const bool host_big_endian = *reinterpret_cast<const std::uint8_t*>(&probe) == 0;
-    if (big_endian != host_big_endian)
+    if (m == "ssd")
+      ensemble.add(std::make_unique<SsdDetector>(p.ssd));
+    else if (m == "hog")
+      ensemble.add(std::make_unique<HogDetector>(p.hog));
+    else if (m == "hog_daimler")
     {
-      sixteen = wrapped.clone();
-      for (int r = 0; r < sixteen.rows; ++r)
-      {
-        auto* row = sixteen.ptr<std::uint16_t>(r);
-        for (int c = 0; c < sixteen.cols; ++c)
-          row[c] = static_cast<std::uint16_t>((row[c] >> 8) | (row[c] << 8));
-      }
+      HogParameters d = p.hog_daimler;
+      d.daimler = true;
+      ensemble.add(std::make_unique<HogDetector>(d));
     }
-    cv::Mat eight;
-    sixteen.convertTo(eight, CV_8U, 1.0 / 256.0);
-    cv::cvtColor(eight, out, cv::COLOR_GRAY2BGR);
-    return out;
+    else if (m == "upperbody")
+      ensemble.add(std::make_unique<CascadeDetector>(p.upperbody));
+    else if (m == "face")
+      ensemble.add(std::make_unique<CascadeDetector>(p.face));
+    else if (m == "dnn")
+      ensemble.add(std::make_unique<DnnDetector>(p.dnn));
   }
-  cv::cvtColor(wrapped, out, code);
-  return out;
 }
+
+cv::Rect2d scaled(const cv::Rect2d& r, double k)
+{
+  return { r.x * k, r.y * k, r.width * k, r.height * k };
+}
+
+cv::Point2d centre(const cv::Rect2d& r)
+{
+  return { r.x + r.width / 2.0, r.y + r.height / 2.0 };
+}
+}  // namespace
 
 CameraScorer::CameraScorer(const CameraScorerParameters& parameters)
   : parameters_(parameters), ensemble_(parameters.nms_iou), tracker_(parameters.tracker)
 {
   parameters_.validate();
-  for (const auto& m : splitList(parameters_.detectors))
-  {
-    if (m == "ssd")
-      ensemble_.add(std::make_unique<SsdDetector>(parameters_.ssd));
-    else if (m == "hog")
-      ensemble_.add(std::make_unique<HogDetector>(parameters_.hog));
-    else if (m == "hog_daimler")
-    {
-      HogParameters d = parameters_.hog_daimler;
-      d.daimler = true;
-      ensemble_.add(std::make_unique<HogDetector>(d));
-    }
-    else if (m == "upperbody")
-      ensemble_.add(std::make_unique<CascadeDetector>(parameters_.upperbody));
-    else if (m == "face")
-      ensemble_.add(std::make_unique<CascadeDetector>(parameters_.face));
-    else if (m == "dnn")
-      ensemble_.add(std::make_unique<DnnDetector>(parameters_.dnn));
-  }
+  addMembers(ensemble_, parameters_);
   for (std::size_t i = 0; i < ensemble_.size(); ++i)
   {
     const cv::Size s = ensemble_.member(i).minimumSize();
     min_size_.width = std::max(min_size_.width, s.width);
     min_size_.height = std::max(min_size_.height, s.height);
   }
+  if (parameters_.full_scan_thread)
+  {
+    // The per-frame path's first region search allocates the networks' buffers (~0.3 s for the
+    // SSD): done here, not on the first tracked frame.
+    const cv::Mat blank(std::max(240, 2 * min_size_.height), std::max(320, 2 * min_size_.width), CV_8UC3,
+                        cv::Scalar::all(0));
+    ensemble_.detect(blank, cv::Rect(0, 0, blank.cols / 2, blank.rows / 2));
+    // The worker's own members (a network or a cascade is never shared between threads), made on
+    // the worker at its first scan: their loading is off the per-frame path and the constructor.
+    worker_ = std::make_unique<FullScanWorker>(
+        [p = parameters_, members = std::shared_ptr<EnsembleDetector>()](const cv::Mat& frame) mutable {
+          if (!members)
+          {
+            members = std::make_shared<EnsembleDetector>(p.nms_iou);
+            addMembers(*members, p);
+          }
+          return members->detect(frame, cv::Rect());
+        },
+        parameters_.full_scan_nice);
+  }
 }
+
+CameraScorer::~CameraScorer() = default;  // the worker joins before its members go
 
 void CameraScorer::reset()
 {
   tracker_.reset();
   since_full_scan_ = 0;
+  ++generation_;  // a scan in flight belongs to the old sequence
+}
+
+void CameraScorer::waitForFullScan()
+{
+  if (worker_)
+    worker_->waitForResult();
 }
 
 double CameraScorer::detectionScale(const cv::Mat& image) const
@@ -260,20 +217,21 @@ double CameraScorer::detectionScale(const cv::Mat& image) const
 
 cv::Mat CameraScorer::downscale(const cv::Mat& image, double scale) const
 {
+  if (image.depth() != CV_8U)
+    throw std::invalid_argument("frame of depth " + std::to_string(image.depth()) + ": 8-bit frames only");
+  const int w = cvRound(image.cols * scale), h = cvRound(image.rows * scale);  // as cv::resize rounds
+  if (w < kMinFrameSide || h < kMinFrameSide)
+  {
+    throw std::invalid_argument("degenerate frame " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+                                ": " + std::to_string(w) + "x" + std::to_string(h) + " px after the max_width " +
+                                "downscale, at least " + std::to_string(kMinFrameSide) + " px a side needed");
+  }
   if (scale >= 1.0)
     return image;
   cv::Mat small;
   cv::resize(image, small, cv::Size(), scale, scale, cv::INTER_AREA);
   return small;
 }
-
-namespace
-{
-cv::Rect2d scaled(const cv::Rect2d& r, double k)
-{
-  return { r.x * k, r.y * k, r.width * k, r.height * k };
-}
-}  // namespace
 
 std::vector<Detection> CameraScorer::fullFrameDetections(const cv::Mat& image)
 {
@@ -316,20 +274,8 @@ std::vector<Detection> CameraScorer::regionDetections(const cv::Mat& small, cons
   return ensemble_.detect(small, roi, p.height < parameters_.close_height * small.rows);
 }
 
-CameraScore CameraScorer::process(const cv::Mat& image, const std::optional<cv::Point2d>& target)
+std::vector<Detection> CameraScorer::searchSynchronously(const cv::Mat& small, CameraScore& result)
 {
-  CameraScore result;
-  ++frames_;
-  if (image.empty())
-  {
-    return result;
-  }
-  const double scale = detectionScale(image);
-  const cv::Mat small = downscale(image, scale);
-  std::optional<cv::Point2d> small_target;
-  if (target)
-    small_target = cv::Point2d(target->x * scale, target->y * scale);
-
   const auto prediction = tracker_.predicted();
   bool full_scan = !prediction || since_full_scan_ + 1 >= parameters_.full_scan_every;
   std::vector<Detection> detections;
@@ -349,14 +295,111 @@ CameraScore CameraScorer::process(const cv::Mat& image, const std::optional<cv::
   {
     ++since_full_scan_;
   }
-  const TrackUpdate u = tracker_.update(detections, small_target, small.size());
+  result.full_scan = full_scan;
+  return detections;
+}
+
+void CameraScorer::mergeScan(const FullScanResult& scan, const cv::Size& size, const std::optional<cv::Point2d>& target,
+                             CameraScore& result)
+{
+  if (scan.job.generation != generation_ || scan.frame_size != size)
+    return;  // scanned before a reset, or a frame of another size
+  last_scan_ms_ = scan.milliseconds;
+  if (!scan.error.empty())
+  {
+    ++scan_errors_;
+    last_scan_error_ = scan.error;
+    return;
+  }
+  // The scan saw the frame of scan_lag frames ago: its boxes move with the track since then.
+  cv::Point2d motion(0.0, 0.0);
+  if (scan.job.track_id != 0 && tracker_.trackId() == scan.job.track_id)
+    motion = centre(tracker_.box()) - scan.job.track_centre;
+  tracker_.merge(scan.detections, motion, target, size);
+  ++full_scans_;
+  result.full_scan = true;
+  result.scan_lag = static_cast<int>(frames_ - scan.job.frame_index);
+  merged_ = scan.detections;
+  for (auto& d : merged_)
+  {
+    d.box.x += motion.x;
+    d.box.y += motion.y;
+  }
+}
+
+std::vector<Detection> CameraScorer::searchAsynchronously(const cv::Mat& small, const std::optional<cv::Point2d>& target,
+                                                          CameraScore& result, bool* scan_due)
+{
+  merged_.clear();
+  if (auto scan = worker_->take())
+    mergeScan(*scan, small.size(), target, result);
+  // Every frame: the region search around the track's prediction (a new track's box when a scan
+  // has just started it). Without a track the frame carries the newest scan's verdict: nobody.
+  const auto prediction = tracker_.predicted();
+  std::vector<Detection> detections;
+  // due: no track, the periodic scan, or a coasting track (the region search lost it: the scan
+  // costs the per-frame path nothing, and its merge re-anchors the track)
+  *scan_due = !prediction || since_full_scan_ + 1 >= parameters_.full_scan_every || tracker_.missed() > 0;
+  if (prediction)
+  {
+    bool left_frame = false;
+    detections = regionDetections(small, *prediction, &left_frame);
+    *scan_due = *scan_due || left_frame;
+  }
+  result.scored = prediction.has_value() || full_scans_ > 0;
+  return detections;
+}
+
+void CameraScorer::submitScan(const cv::Mat& small, bool owned)
+{
+  FullScanJob job;
+  job.frame_index = frames_;
+  job.generation = generation_;
+  job.track_id = tracker_.trackId();
+  job.track_centre = centre(tracker_.box());
+  if (!worker_->idle())
+  {
+    ++since_full_scan_;  // due, but the worker is busy: the next frame asks again
+    return;
+  }
+  // the caller's buffer (a ROS message's) is not the worker's to keep; a downscaled copy is ours
+  job.frame = owned ? small : small.clone();
+  worker_->submit(std::move(job));
+  since_full_scan_ = 0;
+}
+
+CameraScore CameraScorer::process(const cv::Mat& image, const std::optional<cv::Point2d>& target)
+{
+  CameraScore result;
+  ++frames_;
+  if (image.empty())
+  {
+    return result;
+  }
+  const double scale = detectionScale(image);
+  const cv::Mat small = downscale(image, scale);
+  std::optional<cv::Point2d> small_target;
+  if (target)
+    small_target = cv::Point2d(target->x * scale, target->y * scale);
+
+  bool scan_due = false;
+  std::vector<Detection> detections = worker_ ? searchAsynchronously(small, small_target, result, &scan_due)
+                                              : searchSynchronously(small, result);
+  const CameraTrackUpdate u = tracker_.update(detections, small_target, small.size());
+  if (worker_)
+  {
+    if (scan_due)
+      submitScan(small, scale < 1.0);  // after the update: the job remembers the track's box in this frame
+    else
+      ++since_full_scan_;
+    detections.insert(detections.end(), merged_.begin(), merged_.end());
+  }
   const double inv = 1.0 / scale;
   result.detected = u.detected;
   result.score = u.detected ? u.score : 0.0;
   result.track_id = u.track_id;
   // the tracked box stays inside the image, also while coasting
   result.box = scaled(u.box & cv::Rect2d(0, 0, small.cols, small.rows), inv);
-  result.full_scan = full_scan;
   for (auto& d : detections)
   {
     d.box = scaled(d.box, inv);

@@ -111,7 +111,7 @@ SsdDetector::SsdDetector(const SsdParameters& parameters) : parameters_(paramete
     throw std::invalid_argument("ssd_config = '" + parameters_.config + "' cannot be read" + install);
   try
   {
-    net_ = cv::dnn::readNetFromTensorflow(parameters_.model, parameters_.config);
+    // the region network now (it checks the files); the whole-frame one at its first pass
     region_net_ = cv::dnn::readNetFromTensorflow(parameters_.model, parameters_.config);
   }
   catch (const cv::Exception& e)
@@ -119,7 +119,7 @@ SsdDetector::SsdDetector(const SsdParameters& parameters) : parameters_(paramete
     throw std::invalid_argument("ssd_model = '" + parameters_.model + "' with ssd_config = '" + parameters_.config +
                                 "' cannot be loaded by OpenCV DNN: " + e.what());
   }
-  if (net_.empty())
+  if (region_net_.empty())
     throw std::invalid_argument("ssd_model = '" + parameters_.model + "' gave an empty network");
 }
 
@@ -147,6 +147,8 @@ std::vector<Detection> SsdDetector::detect(const cv::Mat& image, const cv::Rect&
   }
   if (roi == full)
   {
+    if (net_.empty())
+      net_ = cv::dnn::readNetFromTensorflow(parameters_.model, parameters_.config);  // read by the constructor once
     for (const cv::Rect& w : ssdWindows(image.size(), parameters_.tiles))
     {
       cv::Size input(parameters_.input_width, parameters_.input_height);

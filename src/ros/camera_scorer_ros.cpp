@@ -1,10 +1,12 @@
 #include "reliability_fusion/ros/camera_scorer_ros.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
-#include <cv_bridge/cv_bridge.h>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sensor_msgs/image_encodings.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include "reliability_fusion/common/parameter_error.h"
@@ -13,6 +15,63 @@
 namespace reliability_fusion
 {
 
+namespace
+{
+/// The image in the host's byte order (cv_bridge 1.16 drops the channel count of a swapped image).
+sensor_msgs::ImageConstPtr swappedBytes(const sensor_msgs::Image& msg, std::size_t depth)
+{
+  sensor_msgs::ImagePtr out(new sensor_msgs::Image(msg));
+  out->is_bigendian = !msg.is_bigendian;
+  const std::size_t row = out->data.size() / out->height, used = row - row % depth;
+  for (std::size_t r = 0; r < out->height; ++r)
+    for (std::size_t c = 0; c < used; c += depth)
+      std::reverse(out->data.begin() + static_cast<long>(r * row + c),
+                   out->data.begin() + static_cast<long>(r * row + c + depth));
+  return out;
+}
+}  // namespace
+
+cv_bridge::CvImageConstPtr imageToBgr(const sensor_msgs::ImageConstPtr& msg)
+{
+  namespace enc = sensor_msgs::image_encodings;
+  std::size_t pixel_bytes = 0;
+  try
+  {
+    pixel_bytes = static_cast<std::size_t>(enc::numChannels(msg->encoding) * enc::bitDepth(msg->encoding) / 8);
+  }
+  catch (const std::runtime_error&)
+  {
+    throw std::invalid_argument("unsupported encoding '" + msg->encoding +
+                                "' (cv_bridge converts bgr8, rgb8, bgra8, rgba8, mono8, mono16, bayer_*, yuv422)");
+  }
+  if (msg->width == 0 || msg->height == 0)
+    throw std::invalid_argument("empty image (" + std::to_string(msg->width) + "x" + std::to_string(msg->height) + ")");
+  const std::size_t row = static_cast<std::size_t>(msg->width) * pixel_bytes;
+  if (msg->step < row || msg->data.size() != static_cast<std::size_t>(msg->step) * msg->height)
+  {
+    throw std::invalid_argument("malformed image: " + std::to_string(msg->data.size()) + " bytes of data for " +
+                                std::to_string(msg->width) + "x" + std::to_string(msg->height) + " " + msg->encoding +
+                                " with step " + std::to_string(msg->step) + " (expected step >= " + std::to_string(row) +
+                                " and height x step = " +
+                                std::to_string(static_cast<std::size_t>(msg->step) * msg->height) + ")");
+  }
+  try
+  {
+    const std::size_t depth = static_cast<std::size_t>(enc::bitDepth(msg->encoding) / 8);
+    const std::uint16_t probe = 1;
+    const bool host_big_endian = *reinterpret_cast<const std::uint8_t*>(&probe) == 0;
+    if (depth > 1 && (msg->is_bigendian != 0) != host_big_endian)
+      return cv_bridge::toCvShare(swappedBytes(*msg, depth), enc::BGR8);
+    return cv_bridge::toCvShare(msg, enc::BGR8);  // bgr8: a header on the message's data
+  }
+  catch (const std::exception& e)  // cv_bridge::Exception, or cv::Exception from its cvtColor
+  {
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    throw std::invalid_argument("unsupported encoding '" + msg->encoding + "': cv_bridge cannot turn it into bgr8 (" +
+                                what + ")");
+  }
+}
 
 CameraScorerRos::CameraScorerRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, const std::string& name)
   : nh_(nh), pnh_(pnh), name_(name)
@@ -30,7 +89,7 @@ CameraScorerRos::~CameraScorerRos()
   debug_pub_.shutdown();
 }
 
-void CameraScorerRos::initialize()
+void CameraScorerRos::readParameters()
 {
   CameraScorerParameters& p = parameters_;
   readParameter(pnh_, "modality", modality_, "a non-empty string");
@@ -39,6 +98,12 @@ void CameraScorerRos::initialize()
   readParameter(pnh_, "detectors", p.detectors, "a comma-separated list of ssd, hog, hog_daimler, upperbody, face, dnn");
   readParameter(pnh_, "max_width", p.max_width, "an integer: 0 or >= 64");
   readParameter(pnh_, "full_scan_every", p.full_scan_every, "an integer >= 1");
+  p.full_scan_thread = true;  // the nodelet's default: the image callback never waits for a whole-frame pass
+  readParameter(pnh_, "full_scan_thread", p.full_scan_thread, "true or false");
+  readParameter(pnh_, "full_scan_nice", p.full_scan_nice, "an integer in [0, 19]");
+  readParameter(pnh_, "opencv_threads", opencv_threads_, "an integer in [0, 64]");
+  if (opencv_threads_ < 0 || opencv_threads_ > 64)
+    throw std::invalid_argument(parameterError("~opencv_threads", std::to_string(opencv_threads_), "an integer in [0, 64]"));
   readParameter(pnh_, "roi_margin", p.roi_margin, "a number in [0, 5]");
   readParameter(pnh_, "close_height", p.close_height, "a number in [0, 1]");
   readParameter(pnh_, "nms_iou", p.nms_iou, "a number in (0, 1]");
@@ -82,6 +147,14 @@ void CameraScorerRos::initialize()
     throw std::invalid_argument(parameterError("~queue_size", std::to_string(queue_size_), "an integer in [1, 1000]"));
   if (!(target_timeout_ > 0.0))
     throw std::invalid_argument(parameterError("~target_timeout", target_timeout_, "> 0 s"));
+}
+
+void CameraScorerRos::initialize()
+{
+  readParameters();
+  const CameraScorerParameters& p = parameters_;
+  if (opencv_threads_ > 0)
+    cv::setNumThreads(opencv_threads_);  // process-wide: one core per OpenCV call, the worker on the other
   try
   {
     scorer_ = std::make_unique<CameraScorer>(p);  // validates
@@ -108,8 +181,9 @@ void CameraScorerRos::initialize()
                                                      [this](const sensor_msgs::CameraInfoConstPtr& m) { infoCallback(m); });
   target_sub_ = nh_.subscribe<geometry_msgs::PointStamped>(
       "target", 1, [this](const geometry_msgs::PointStamped::ConstPtr& m) { targetCallback(m); });
-  ROS_INFO("%s: camera scorer (%s) on %s -> %s", name_.c_str(), p.detectors.c_str(),
-           nh_.resolveName("image").c_str(), score_pub_.getTopic().c_str());
+  ROS_INFO("%s: camera scorer (%s, whole-frame pass %s) on %s -> %s", name_.c_str(), p.detectors.c_str(),
+           p.full_scan_thread ? "on its own thread" : "in the image callback", nh_.resolveName("image").c_str(),
+           score_pub_.getTopic().c_str());
 }
 
 void CameraScorerRos::connectCallback()
@@ -199,16 +273,15 @@ void CameraScorerRos::processImage(const sensor_msgs::ImageConstPtr& msg)
 {
   std::lock_guard<std::mutex> lock(mutex_);
   last_image_ = msg;
-  cv::Mat bgr;
+  cv_bridge::CvImageConstPtr image;
   std::optional<cv::Point2d> target_px;
   CameraScore s;
   const auto t0 = std::chrono::steady_clock::now();
   try
   {
-    bgr = imageToBgr(msg->encoding, static_cast<int>(msg->width), static_cast<int>(msg->height), msg->step,
-                     msg->data.data(), msg->data.size(), nullptr, msg->is_bigendian != 0);
-    target_px = projectTarget(msg->header, bgr.size());
-    s = scorer_->process(bgr, target_px);
+    image = imageToBgr(msg);
+    target_px = projectTarget(msg->header, image->image.size());
+    s = scorer_->process(image->image, target_px);
   }
   catch (const std::exception& e)  // std::invalid_argument from the checks, cv::Exception from OpenCV
   {
@@ -217,9 +290,14 @@ void CameraScorerRos::processImage(const sensor_msgs::ImageConstPtr& msg)
     ROS_WARN_THROTTLE(5.0, "%s: skipped an image: %s", name_.c_str(), e.what());
     return;
   }
-  ++frames_;
   last_processing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-
+  max_processing_ms_ = std::max(max_processing_ms_, last_processing_ms_);
+  if (!s.scored)
+  {
+    ++unscored_;  // nothing has looked at this frame yet (the first whole-frame scan is running)
+    return;
+  }
+  ++frames_;
   ModalityScore::Ptr out(new ModalityScore);
   out->header = msg->header;
   out->modality = modality_;
@@ -240,7 +318,7 @@ void CameraScorerRos::processImage(const sensor_msgs::ImageConstPtr& msg)
 
   if (debug_pub_.getNumSubscribers() > 0)
   {
-    cv_bridge::CvImage debug(msg->header, "bgr8", bgr.clone());
+    cv_bridge::CvImage debug(msg->header, "bgr8", image->image.clone());
     for (const auto& d : s.detections)
       cv::rectangle(debug.image, d.box, cv::Scalar(200, 200, 0), 1);
     if (s.track_id)
@@ -269,8 +347,15 @@ void CameraScorerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
   status.add("bad targets", static_cast<unsigned>(bad_targets_));
   status.add("associated with target", static_cast<unsigned>(associated_));
   status.add("full scans", static_cast<unsigned>(scorer_->fullScans()));
+  status.add("full scan thread", scorer_->parameters().full_scan_thread);
+  status.addf("full scan (ms)", "%.1f", scorer_->lastScanMilliseconds());
+  status.add("full scan errors", static_cast<unsigned>(scorer_->scanErrors()));
+  status.add("frames before the first scan", static_cast<unsigned>(unscored_));
   status.addf("processing (ms)", "%.1f", last_processing_ms_);
-  if (bad_images_ > 0 && frames_ == 0)
+  status.addf("processing max (ms)", "%.1f", max_processing_ms_);
+  if (scorer_->scanErrors() > 0)
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "whole-frame scans fail: " + scorer_->lastScanError());
+  else if (bad_images_ > 0 && frames_ == 0)
     status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "every image was unusable: " + last_bad_image_);
   else if (bad_images_ > 0)
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "some images were skipped: " + last_bad_image_);

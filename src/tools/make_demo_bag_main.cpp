@@ -7,6 +7,9 @@
 //                   low-reflectivity coat: 70% dropout, 5 cm range noise), then clean again
 //   last quarter    nobody again (the background; the empty hallway)
 //   /tf_static      base_link -> lidar (1.0 m up), base_link -> camera_optical (1.2 m up)
+//                   (and base_link -> laser, 0.3 m up, with --laser-rate)
+// With --laser-rate, also a 2-D laser at knee height (/scan, 720 beams over 270 degrees) of the
+// same hallway: the walker's legs (swinging with each step) while the person is in view.
 // Deterministic for a seed.
 #include <algorithm>
 #include <cmath>
@@ -22,12 +25,14 @@
 #include <opencv2/videoio.hpp>
 #include <rosbag/bag.h>
 #include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_msgs/TFMessage.h>
 
 #include "reliability_fusion/cloud/synthetic_scene.h"
 #include "reliability_fusion/common/parameter_error.h"
 #include "reliability_fusion/io/command_line.h"
+#include "reliability_fusion/laser/synthetic_scan.h"
 #include "reliability_fusion/ros/conversions.h"
 
 using namespace reliability_fusion;
@@ -43,6 +48,7 @@ const char* kUsage =
     "  --camera-rate HZ   camera frames per second, in (0, 60] (default 15)\n"
     "  --lidar-rate HZ    LiDAR scans per second, in (0, 60] (default 10)\n"
     "  --rate HZ          both rates at once\n"
+    "  --laser-rate HZ    also a 2-D laser (/scan) at this rate, in (0, 60] (default 0: none)\n"
     "  --seed N           seed of the LiDAR noise (default 1)\n"
     "  --video FILE       the video (default /usr/share/doc/opencv-doc/examples/data/vtest.avi)\n"
     "exit status: 0 ok, 2 bad option or unreadable video (a one-line message)\n";
@@ -50,13 +56,14 @@ const char* kUsage =
 struct Options
 {
   std::string out, video = "/usr/share/doc/opencv-doc/examples/data/vtest.avi";
-  double seconds = 16.0, camera_rate = 15.0, lidar_rate = 10.0;
+  double seconds = 16.0, camera_rate = 15.0, lidar_rate = 10.0, laser_rate = 0.0;
   unsigned seed = 1;
 };
 
 Options parse(const std::vector<std::string>& args, bool& help)
 {
-  const CommandLine cl(args, { "--seconds", "--camera-rate", "--lidar-rate", "--rate", "--seed", "--video" });
+  const CommandLine cl(args,
+                       { "--seconds", "--camera-rate", "--lidar-rate", "--laser-rate", "--rate", "--seed", "--video" });
   help = cl.help();
   Options o;
   o.seconds = cl.number("--seconds", o.seconds);
@@ -68,6 +75,7 @@ Options parse(const std::vector<std::string>& args, bool& help)
   }
   o.camera_rate = cl.number("--camera-rate", o.camera_rate);
   o.lidar_rate = cl.number("--lidar-rate", o.lidar_rate);
+  o.laser_rate = cl.number("--laser-rate", 0.0);
   o.seed = static_cast<unsigned>(std::min<std::size_t>(cl.count("--seed", 1), 0xffffffffu));
   if (const auto v = cl.value("--video"))
     o.video = *v;
@@ -81,10 +89,12 @@ Options parse(const std::vector<std::string>& args, bool& help)
   for (double r : { o.camera_rate, o.lidar_rate })
     if (!(r > 0.0 && r <= 60.0))
       throw std::invalid_argument(parameterError("--camera-rate/--lidar-rate", r, "in (0, 60] Hz"));
+  if (cl.value("--laser-rate") && !(o.laser_rate > 0.0 && o.laser_rate <= 60.0))
+    throw std::invalid_argument(parameterError("--laser-rate", o.laser_rate, "in (0, 60] Hz"));
   return o;
 }
 
-tf2_msgs::TFMessage staticTransforms(const ros::Time& t0)
+tf2_msgs::TFMessage staticTransforms(const ros::Time& t0, bool laser)
 {
   tf2_msgs::TFMessage tf;
   geometry_msgs::TransformStamped lidar;
@@ -105,6 +115,13 @@ tf2_msgs::TFMessage staticTransforms(const ros::Time& t0)
   cam.transform.rotation.z = -0.5;
   cam.transform.rotation.w = 0.5;
   tf.transforms.push_back(cam);
+  if (laser)
+  {
+    geometry_msgs::TransformStamped l = lidar;
+    l.child_frame_id = "laser";
+    l.transform.translation.z = 0.3;
+    tf.transforms.push_back(l);
+  }
   return tf;
 }
 
@@ -183,6 +200,35 @@ sensor_msgs::PointCloud2 lidarScan(double phase, const ros::Time& t, std::mt1993
   return pointsToCloud(header, pts);
 }
 
+/// The 2-D laser scan at `phase` in [0, 1) of the whole bag, `t` seconds into it: the hallway's
+/// walls and pole at knee height; the walker (as in lidarScan) with legs swinging 0.3 m a step.
+sensor_msgs::LaserScan laserScan(double phase, double t, const ros::Time& stamp, std::mt19937& rng)
+{
+  PlanarScene scene;
+  scene.addWall({ -1.0f, 2.5f }, { 30.0f, 2.5f });
+  scene.addWall({ -1.0f, -2.5f }, { 30.0f, -2.5f });
+  scene.circles.push_back({ Eigen::Vector2f(6.0f, -1.8f), 0.05f });  // the pole
+  if (phase >= 0.25 && phase < 0.75)
+  {
+    const double progress = (phase - 0.25) / 0.5;
+    const float stride = static_cast<float>(0.3 * std::sin(2.0 * M_PI * 0.9 * t));  // ~0.9 steps a second per leg
+    scene.addPerson(static_cast<float>(10.0 - 8.0 * progress), 0.3f, static_cast<float>(M_PI), stride);
+  }
+  LaserModel model;  // 720 beams over 270 degrees, 20 m
+  const PlanarScan s = scanPlanarScene(scene, model, rng, stamp.toSec());
+  sensor_msgs::LaserScan msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = "laser";
+  msg.angle_min = s.angle_min;
+  msg.angle_max = s.angle_max;
+  msg.angle_increment = s.angle_increment;
+  msg.range_min = s.range_min;
+  msg.range_max = s.range_max;
+  msg.ranges = s.ranges;
+  msg.intensities = s.intensities;
+  return msg;
+}
+
 int run(const Options& o)
 {
   requireRegularFile(o.video);
@@ -193,15 +239,17 @@ int run(const Options& o)
   ros::Time::init();
   rosbag::Bag bag(o.out, rosbag::bagmode::Write);
   const ros::Time t0(1700000000, 0);
-  bag.write("/tf_static", t0, staticTransforms(t0));
-  std::mt19937 rng(o.seed);
+  bag.write("/tf_static", t0, staticTransforms(t0, o.laser_rate > 0.0));
+  std::mt19937 rng(o.seed), laser_rng(o.seed + 1);
   const int images = static_cast<int>(std::round(o.seconds * o.camera_rate));
   const int scans = static_cast<int>(std::round(o.seconds * o.lidar_rate));
-  int k = 0, j = 0;
-  while (k < images || j < scans)
+  const int laser_scans = o.laser_rate > 0.0 ? static_cast<int>(std::round(o.seconds * o.laser_rate)) : 0;
+  int k = 0, j = 0, m = 0;
+  while (k < images || j < scans || m < laser_scans)
   {
     const double ti = k < images ? k / o.camera_rate : 1e300, tl = j < scans ? j / o.lidar_rate : 1e300;
-    if (ti <= tl)
+    const double ts = m < laser_scans ? m / o.laser_rate : 1e300;
+    if (ti <= tl && ti <= ts)
     {
       const double phase = ti / o.seconds;
       cv::Mat frame;
@@ -213,17 +261,22 @@ int run(const Options& o)
       writeImage(bag, frame.empty() ? background : frame, t0 + ros::Duration(ti));
       ++k;
     }
-    else
+    else if (tl <= ts)
     {
       bag.write("/lidar/points", t0 + ros::Duration(tl), lidarScan(tl / o.seconds, t0 + ros::Duration(tl), rng));
       ++j;
     }
+    else
+    {
+      bag.write("/scan", t0 + ros::Duration(ts), laserScan(ts / o.seconds, ts, t0 + ros::Duration(ts), laser_rng));
+      ++m;
+    }
   }
   bag.close();
-  std::printf("make_demo_bag: wrote %s: %.1f s, %d images at %.1f Hz, %d scans at %.1f Hz, seed %u (nobody, people "
-              "from %.1f s to %.1f s, nobody)\n",
-              o.out.c_str(), o.seconds, images, o.camera_rate, scans, o.lidar_rate, o.seed, 0.25 * o.seconds,
-              0.75 * o.seconds);
+  std::printf("make_demo_bag: wrote %s: %.1f s, %d images at %.1f Hz, %d scans at %.1f Hz, %d laser scans, seed %u "
+              "(nobody, people from %.1f s to %.1f s, nobody)\n",
+              o.out.c_str(), o.seconds, images, o.camera_rate, scans, o.lidar_rate, laser_scans, o.seed,
+              0.25 * o.seconds, 0.75 * o.seconds);
   return 0;
 }
 }  // namespace

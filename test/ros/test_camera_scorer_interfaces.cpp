@@ -1,7 +1,9 @@
 // Interface tests of the camera scorer nodelet (in a real manager) and node: real vtest.avi frames
-// at the frame rate, lazy subscription, target association, bad images, bad parameters, parity.
+// at the frame rate, lazy subscription, target association, bad images, bad parameters, parity
+// (whole-frame pass in the callback), and the default nodelet with the pass on its own thread.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <mutex>
 
@@ -27,17 +29,17 @@ struct Harness
   ros::Publisher image_pub = nh.advertise<sensor_msgs::Image>("/camera/image", 10);
   ros::Publisher info_pub = nh.advertise<sensor_msgs::CameraInfo>("/camera/camera_info", 10, true);
   ros::Publisher target_pub = nh.advertise<geometry_msgs::PointStamped>("/camera/target", 10);
-  ros::Subscriber score_sub[2], diag_sub, log_sub;
+  ros::Subscriber score_sub[3], diag_sub, log_sub;
   std::mutex mutex;
-  std::map<int64_t, ModalityScore::ConstPtr> scores[2];  // by stamp
+  std::map<int64_t, ModalityScore::ConstPtr> scores[3];  // by stamp: nodelet, node, asynchronous nodelet
   std::map<std::string, diagnostic_msgs::DiagnosticStatus> diagnostics;
   std::vector<std::string> logs;
   std::vector<cv::Mat> frames;
 
   void subscribeScores()
   {
-    const char* topics[] = { "/camera/score", "/camera_node/score" };
-    for (int i = 0; i < 2; ++i)
+    const char* topics[] = { "/camera/score", "/camera_node/score", "/camera_async/score" };
+    for (int i = 0; i < 3; ++i)
       score_sub[i] = nh.subscribe<ModalityScore>(topics[i], 100, [this, i](const ModalityScore::ConstPtr& m) {
         std::lock_guard<std::mutex> l(mutex);
         scores[i][m->header.stamp.toNSec()] = m;
@@ -80,9 +82,9 @@ TEST(CameraScorerInterfaces, SubscribesTheImageOnlyWhileSomeoneListens)
   EXPECT_EQ(h->image_pub.getNumSubscribers(), 0u) << "the scorer should not subscribe without listeners";
   h->subscribeScores();
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
-  while (h->image_pub.getNumSubscribers() < 2 && ros::WallTime::now() < deadline)
+  while (h->image_pub.getNumSubscribers() < 3 && ros::WallTime::now() < deadline)
     ros::WallDuration(0.05).sleep();
-  EXPECT_EQ(h->image_pub.getNumSubscribers(), 2u);
+  EXPECT_EQ(h->image_pub.getNumSubscribers(), 3u) << "nodelet, node and the asynchronous nodelet's manager";
 }
 
 TEST(CameraScorerInterfaces, ScoresRealFramesAtTheFrameRate)
@@ -145,6 +147,36 @@ TEST(CameraScorerInterfaces, ScoresRealFramesAtTheFrameRate)
       longest = std::max(longest, kv.second);
     EXPECT_GE(longest, 30);
   }
+}
+
+TEST(CameraScorerInterfaces, TheDefaultScoresEveryFrameWithTheWholeFramePassOnItsOwnThread)
+{
+  // Every frame after the first whole-frame scan is scored (those before it have no verdict and
+  // are not published), the person is found, and the diagnostics say where the pass ran. (How soon
+  // the scans come depends on the machine's load: the worker runs at a lower priority.)
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(5.0);
+  while (ros::WallTime::now() < deadline)
+    ros::WallDuration(0.1).sleep();  // the diagnostics are published every 0.5 s
+  std::lock_guard<std::mutex> l(h->mutex);
+  const auto& scores = h->scores[2];
+  ASSERT_FALSE(scores.empty());
+  const int first = static_cast<int>(std::lround((ros::Time().fromNSec(scores.begin()->first) - t0).toSec() * 15.0));
+  EXPECT_GE(first, 1) << "frame 0 has no verdict: the first scan started on it";
+  EXPECT_LE(first, 45) << "the first whole-frame scan took over 3 s";
+  EXPECT_EQ(scores.size(), static_cast<std::size_t>(60 - first)) << "every frame after the first scan is scored";
+  int detected = 0;
+  for (const auto& kv : scores)
+    detected += kv.second->detected ? 1 : 0;
+  EXPECT_GE(detected, 15) << "of " << scores.size();
+  std::map<std::string, std::string> values;
+  for (const auto& kv : h->diagnostics)
+    if (kv.first.find("camera_async/camera_scorer: camera scorer") != std::string::npos)
+      for (const auto& v : kv.second.values)
+        values[v.key] = v.value;
+  EXPECT_EQ(values["full scan thread"], "True");
+  EXPECT_GE(std::stoi(values.count("full scans") ? values["full scans"] : "0"), 2);
+  EXPECT_EQ(values["frames before the first scan"], std::to_string(first));
+  EXPECT_EQ(values["full scan errors"], "0");
 }
 
 TEST(CameraScorerInterfaces, NodeAndNodeletGiveTheSameScores)
@@ -221,7 +253,7 @@ TEST(CameraScorerInterfaces, BadImagesAreSkippedAndCounted)
 {
   const ros::Time base = t0 + ros::Duration(30.0);
   sensor_msgs::ImagePtr bad(new sensor_msgs::Image(*h->image(0, base)));
-  bad->encoding = "yuv422";
+  bad->encoding = "yuv444x";  // no such encoding
   h->image_pub.publish(bad);
   sensor_msgs::ImagePtr empty(new sensor_msgs::Image);
   empty->header.stamp = base + ros::Duration(0.1);
@@ -251,7 +283,7 @@ TEST(CameraScorerInterfaces, BadImagesAreSkippedAndCounted)
   EXPECT_TRUE(found) << "diagnostics should count 3 bad images";
   bool warned = false;
   for (const auto& m : h->logs)
-    warned = warned || m.find("unsupported encoding 'yuv422'") != std::string::npos;
+    warned = warned || m.find("unsupported encoding 'yuv444x'") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 
@@ -261,14 +293,15 @@ TEST(CameraScorerInterfaces, BadParametersRefuseToLoad)
   ASSERT_TRUE(load.waitForExistence(ros::Duration(10.0)));
   const std::vector<std::pair<std::string, std::string>> cases{
     { "detectors", "hog,sift" }, { "full_scan_every", "0" }, { "max_width", "10" }, { "dnn_model", "/nonexistent.onnx" },
-    { "ssd_model", "/nonexistent/frozen_inference_graph.pb" } };
+    { "ssd_model", "/nonexistent/frozen_inference_graph.pb" }, { "full_scan_nice", "20" }, { "opencv_threads", "-1" } };
   int k = 0;
   for (const auto& c : cases)
   {
     const std::string name = "/bad_camera_" + std::to_string(k++);
-    h->nh.setParam(name + "/" + c.first, c.first == "full_scan_every" || c.first == "max_width"
-                                             ? XmlRpc::XmlRpcValue(std::stoi(c.second))
-                                             : XmlRpc::XmlRpcValue(c.second));
+    const bool integer = c.first == "full_scan_every" || c.first == "max_width" || c.first == "full_scan_nice" ||
+                         c.first == "opencv_threads";
+    h->nh.setParam(name + "/" + c.first,
+                   integer ? XmlRpc::XmlRpcValue(std::stoi(c.second)) : XmlRpc::XmlRpcValue(c.second));
     if (c.first == "dnn_model")
       h->nh.setParam(name + "/detectors", std::string("dnn"));
     nodelet::NodeletLoad srv;

@@ -1,6 +1,6 @@
 // Zero copy: inside one process — what a nodelet manager is — the image the camera scorer holds
 // is the very object the driver published (no serialisation, no copy), and a bgr8 image is
-// scored in place (imageToBgr wraps its buffer: test_camera_scorer).
+// scored in place (cv_bridge shares its buffer: test_camera_image_conversion).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -22,6 +22,7 @@ TEST(CameraZeroCopy, TheScorerReceivesThePublishedObject)
   // SSD takes ~1 s to load, and a slower first test made the cloud half below see its subscription
   // linked twice (a roscpp timing race, 2 subscribers on cloud_zero_copy/points).
   pnh.setParam("detectors", std::string("hog"));
+  pnh.setParam("full_scan_thread", false);  // a score for every image (the default has none before its first scan)
   reliability_fusion::CameraScorerRos scorer(nh, pnh, "zero_copy_scorer");
   scorer.initialize();
   std::atomic<int> scores{ 0 };

@@ -94,6 +94,8 @@ std::string probe(nodelet::Loader& manager, const std::string& ns, const std::st
 TEST(ZeroCopyManager, TheCameraScorerNodeletReceivesThePublishedImage)
 {
   nodelet::Loader manager(false);
+  // every image scored at once (the asynchronous default has no verdict before its first scan)
+  ros::param::set("/cam/scorer/full_scan_thread", false);
   EXPECT_EQ(probe<sensor_msgs::Image>(manager, "cam", "reliability_fusion/CameraScorerNodelet", "image", image),
             "zero copy");
 }

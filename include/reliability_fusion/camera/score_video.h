@@ -25,7 +25,8 @@ struct ScoreVideoOptions
 /// std::invalid_argument with a one-line message.
 ScoreVideoOptions parseScoreVideoArguments(const std::vector<std::string>& args);
 std::string scoreVideoUsage();
-/// Returns the exit status (0 ok, 2 bad usage or unreadable input).
+/// Returns the exit status: 0 ok; 2 (and one line "score_video: ..." naming the file on `err`) for
+/// a bad option or any unusable input. Never throws.
 int scoreVideoMain(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace reliability_fusion

@@ -85,7 +85,9 @@ private:
                               const cv::Size& input, const InnerEdges& inner);
   SsdParameters parameters_;
   // One network per input size: OpenCV DNN re-allocates a network whose input shape changes
-  // (~40 ms here), so whole-frame and region passes keep their own.
+  // (~40 ms here), so whole-frame and region passes keep their own. The whole-frame one is read at
+  // its first pass (~0.4 s): a detector that only searches regions (the camera scorer's per-frame
+  // path when its whole-frame pass runs on a thread) never reads it.
   cv::dnn::Net net_;
   cv::dnn::Net region_net_;
 };

@@ -1,12 +1,15 @@
-// ROS wrapper of CameraScorer: parameters, lazy image subscription, target association through
-// tf2 and image_geometry, ModalityScore and debug_image publishing, diagnostics.
-// Used unchanged by CameraScorerNodelet and camera_scorer_node.
+// ROS wrapper of CameraScorer: parameters, lazy image subscription, cv_bridge, target association
+// through tf2 and image_geometry, ModalityScore and debug_image publishing, diagnostics.
+// Used unchanged by CameraScorerNodelet and camera_scorer_node. By default the scorer's whole-
+// frame pass runs on its own worker thread (~full_scan_thread, docs/camera.md): the image
+// callback costs one region search.
 #pragma once
 
 #include <memory>
 #include <mutex>
 #include <string>
 
+#include <cv_bridge/cv_bridge.h>
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PointStamped.h>
 #include <image_geometry/pinhole_camera_model.h>
@@ -22,6 +25,14 @@
 
 namespace reliability_fusion
 {
+
+/// The image as 8-bit BGR through cv_bridge: bgr8 shared (the Mat points into the message's data,
+/// no copy), every other encoding cv_bridge turns into bgr8 (rgb8, bgra8, rgba8, mono8, mono16 of
+/// either byte order (swapped here first: cv_bridge 1.16 loses the channel count of a swapped
+/// image), bayer_*, yuv422, ...) converted. Throws std::invalid_argument with one line on an empty
+/// image, an unknown encoding, data whose size is not height x step (step >= width x bytes per
+/// pixel), or an encoding cv_bridge cannot turn into bgr8 (e.g. 32FC1).
+cv_bridge::CvImageConstPtr imageToBgr(const sensor_msgs::ImageConstPtr& msg);
 
 class CameraScorerRos
 {
@@ -39,6 +50,7 @@ public:
   sensor_msgs::ImageConstPtr lastImage() const;
 
 private:
+  void readParameters();
   void connectCallback();
   void imageCallback(const sensor_msgs::ImageConstPtr& msg);
   void processImage(const sensor_msgs::ImageConstPtr& msg);
@@ -56,6 +68,7 @@ private:
   std::string modality_ = "camera";
   double target_timeout_ = 0.5;
   int queue_size_ = 1;  ///< image queue: 1 = always the newest frame (drop the rest)
+  int opencv_threads_ = 1;  ///< cv::setNumThreads (process-wide) at load; 0 leaves OpenCV's own
   CameraScorerParameters parameters_;
   std::unique_ptr<CameraScorer> scorer_;
   std::unique_ptr<image_transport::ImageTransport> it_;
@@ -73,8 +86,9 @@ private:
   sensor_msgs::ImageConstPtr last_image_;
   // counters
   std::uint64_t frames_ = 0, detected_frames_ = 0, bad_images_ = 0, tf_failures_ = 0, associated_ = 0, bad_targets_ = 0;
+  std::uint64_t unscored_ = 0;  ///< frames before the first whole-frame scan's verdict (asynchronous)
   std::string last_bad_image_;
-  double last_processing_ms_ = 0.0;
+  double last_processing_ms_ = 0.0, max_processing_ms_ = 0.0;
 };
 
 }  // namespace reliability_fusion

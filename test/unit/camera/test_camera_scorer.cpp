@@ -1,7 +1,9 @@
-// CameraScorer on real vtest.avi frames (Debian's opencv-doc), image conversion of every
-// encoding, and parameter validation.
+// CameraScorer on real vtest.avi frames (Debian's opencv-doc): synchronous and asynchronous
+// whole-frame passes, degenerate frames, and parameter validation. (Image encodings are cv_bridge's:
+// test/ros/test_camera_image_conversion.cpp.)
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -149,52 +151,13 @@ TEST(CameraScorer, CroppedBackgroundHasNoPerson)
   }
 }
 
-TEST(CameraScorer, EveryAcceptedEncodingConvertsToBgr)
+TEST(CameraScorer, DegenerateFramesAreRefusedWithAClearMessage)
 {
-  // a 4x2 image: pixel (0, 0) is pure red
-  const int w = 4, h = 2;
-  std::vector<std::uint8_t> rgb(w * h * 3, 0), bgr(w * h * 3, 0), rgba(w * h * 4, 255), bgra(w * h * 4, 255),
-      mono(w * h, 77), mono16(w * h * 2, 0);
-  rgb[0] = 255;
-  bgr[2] = 255;
-  rgba[0] = 255;
-  rgba[1] = rgba[2] = 0;
-  bgra[2] = 255;
-  bgra[0] = bgra[1] = 0;
-  mono16[0] = 0x00;
-  mono16[1] = 0x80;  // little-endian 0x8000 -> 128
-  bool copied = true;
-  cv::Mat m = imageToBgr("bgr8", w, h, w * 3, bgr.data(), bgr.size(), &copied);
-  EXPECT_FALSE(copied);  // bgr8 wraps the caller's buffer
-  EXPECT_EQ(m.data, bgr.data());
-  EXPECT_EQ(m.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 255));
-  m = imageToBgr("rgb8", w, h, w * 3, rgb.data(), rgb.size(), &copied);
-  EXPECT_TRUE(copied);
-  EXPECT_EQ(m.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 255));
-  m = imageToBgr("rgba8", w, h, w * 4, rgba.data(), rgba.size());
-  EXPECT_EQ(m.type(), CV_8UC3);
-  EXPECT_EQ(m.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 255));
-  m = imageToBgr("bgra8", w, h, w * 4, bgra.data(), bgra.size());
-  EXPECT_EQ(m.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 255));
-  m = imageToBgr("mono8", w, h, w, mono.data(), mono.size());
-  EXPECT_EQ(m.at<cv::Vec3b>(1, 3), cv::Vec3b(77, 77, 77));
-  m = imageToBgr("mono16", w, h, w * 2, mono16.data(), mono16.size());
-  EXPECT_EQ(m.at<cv::Vec3b>(0, 0), cv::Vec3b(128, 128, 128));
-  // the same bytes read big-endian: 0x0080 -> 0
-  m = imageToBgr("mono16", w, h, w * 2, mono16.data(), mono16.size(), nullptr, true);
-  EXPECT_EQ(m.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 0));
-  // a padded step is fine
-  std::vector<std::uint8_t> padded(h * (w * 3 + 4), 0);
-  EXPECT_NO_THROW(imageToBgr("bgr8", w, h, w * 3 + 4, padded.data(), padded.size()));
-}
-
-TEST(CameraScorer, BadImagesAreRejectedWithAClearMessage)
-{
-  std::vector<std::uint8_t> data(4 * 2 * 3, 0);
-  auto message = [&](const std::string& enc, int w, int h, std::size_t step, std::size_t size) {
+  CameraScorer scorer{ CameraScorerParameters() };
+  auto message = [&](const cv::Mat& m) {
     try
     {
-      imageToBgr(enc, w, h, step, data.data(), size);
+      scorer.process(m);
     }
     catch (const std::invalid_argument& e)
     {
@@ -202,14 +165,82 @@ TEST(CameraScorer, BadImagesAreRejectedWithAClearMessage)
     }
     return std::string("accepted");
   };
-  EXPECT_NE(message("yuv422", 4, 2, 8, 16).find("unsupported encoding 'yuv422'"), std::string::npos);
-  EXPECT_NE(message("32FC1", 4, 2, 16, 32).find("unsupported encoding"), std::string::npos);
-  EXPECT_NE(message("bgr8", 0, 0, 0, 0).find("empty image"), std::string::npos);
-  EXPECT_NE(message("bgr8", 4, 2, 12, 23).find("malformed image"), std::string::npos);  // data too short
-  EXPECT_NE(message("bgr8", 4, 2, 8, 16).find("malformed image"), std::string::npos);   // step < width x 3
-  EXPECT_NE(message("mono8", 4, 2, 4, 24).find("malformed image"), std::string::npos);  // data too long
-  EXPECT_NE(message("mono16", 3, 2, 7, 14).find("not a multiple of 2"), std::string::npos);
-  EXPECT_EQ(message("bgr8", 4, 2, 12, 24), "accepted");
+  // 20000x1 would be scaled to 1920x0 by the max_width downscale (cv::resize asserts on it)
+  EXPECT_EQ(message(cv::Mat(1, 20000, CV_8UC3, cv::Scalar::all(0))),
+            "degenerate frame 20000x1: 1920x0 px after the max_width downscale, at least 16 px a side needed");
+  EXPECT_NE(message(cv::Mat(8, 640, CV_8UC3, cv::Scalar::all(0))).find("degenerate frame 640x8"), std::string::npos);
+  EXPECT_NE(message(cv::Mat(64, 64, CV_16UC1, cv::Scalar::all(0))).find("8-bit frames only"), std::string::npos);
+  EXPECT_EQ(message(cv::Mat(16, 16, CV_8UC3, cv::Scalar::all(0))), "accepted");
+  EXPECT_THROW(scorer.fullFrameDetections(cv::Mat(1, 20000, CV_8UC3)), std::invalid_argument);
+}
+
+TEST(CameraScorer, AsynchronousModeNeverWaitsForTheWholeFramePass)
+{
+  cv::VideoCapture video(kVideo);
+  std::vector<cv::Mat> frames;
+  cv::Mat f;
+  while (frames.size() < 60 && video.read(f))
+    frames.push_back(f.clone());
+  ASSERT_EQ(frames.size(), 60u);
+  CameraScorerParameters p;
+  p.full_scan_thread = true;
+  CameraScorer scorer(p);
+  // frame 0: no track and no scan finished yet: nothing has looked at it, the scan starts
+  const auto t0 = std::chrono::steady_clock::now();
+  const CameraScore first = scorer.process(frames[0]);
+  const double first_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_FALSE(first.scored);
+  EXPECT_FALSE(first.detected);
+  EXPECT_FALSE(first.full_scan);
+  scorer.waitForFullScan();
+  // frame 1: the scan of frame 0 is merged (a track starts), and frame 1's region search finds the person
+  const CameraScore second = scorer.process(frames[1]);
+  EXPECT_TRUE(second.scored);
+  EXPECT_TRUE(second.full_scan);
+  EXPECT_EQ(second.scan_lag, 1);
+  EXPECT_TRUE(second.detected) << "vtest.avi frame 1 shows walking people";
+  EXPECT_EQ(second.track_id, 1u);
+  EXPECT_EQ(scorer.fullScans(), 1u);
+  EXPECT_LT(first_ms, 0.5 * scorer.lastScanMilliseconds()) << "process() must not run the whole-frame pass";
+  // then at the frame rate's pace: scans merge whenever they finish; the track holds
+  int detected = 0;
+  std::map<std::uint32_t, int> frames_per_id;
+  for (std::size_t i = 2; i < frames.size(); ++i)
+  {
+    const CameraScore s = scorer.process(frames[i]);
+    EXPECT_TRUE(s.scored);
+    if (s.detected)
+    {
+      ++detected;
+      ++frames_per_id[s.track_id];
+    }
+  }
+  EXPECT_GE(detected, 40) << "of 58 frames";
+  int longest = 0;
+  for (const auto& kv : frames_per_id)
+    longest = std::max(longest, kv.second);
+  EXPECT_GE(longest, 30);
+  EXPECT_GE(scorer.fullScans(), 2u) << "the periodic scan (every 15 frames) keeps running";
+  EXPECT_EQ(scorer.scanErrors(), 0u);
+}
+
+TEST(CameraScorer, AResetDropsTheScanInFlight)
+{
+  cv::VideoCapture video(kVideo);
+  cv::Mat frame;
+  ASSERT_TRUE(video.read(frame));
+  CameraScorerParameters p;
+  p.full_scan_thread = true;
+  CameraScorer scorer(p);
+  EXPECT_FALSE(scorer.process(frame).scored);
+  scorer.reset();  // the scan of the old sequence is running
+  scorer.waitForFullScan();
+  const CameraScore s = scorer.process(frame);
+  EXPECT_FALSE(s.full_scan) << "a scan from before the reset is not merged";
+  EXPECT_FALSE(s.detected);
+  EXPECT_EQ(scorer.fullScans(), 0u);
+  scorer.waitForFullScan();
+  EXPECT_TRUE(scorer.process(frame).full_scan);
 }
 
 TEST(CameraScorer, ParametersAreValidated)
@@ -231,6 +262,7 @@ TEST(CameraScorer, ParametersAreValidated)
   expectError([](CameraScorerParameters& p) { p.detectors = ""; }, "detectors");
   expectError([](CameraScorerParameters& p) { p.max_width = 10; }, "max_width");
   expectError([](CameraScorerParameters& p) { p.full_scan_every = 0; }, "full_scan_every");
+  expectError([](CameraScorerParameters& p) { p.full_scan_nice = 20; }, "full_scan_nice");
   expectError([](CameraScorerParameters& p) { p.roi_margin = -1; }, "roi_margin");
   expectError([](CameraScorerParameters& p) { p.tracker.lost_frames = -1; }, "lost_frames");
   expectError([](CameraScorerParameters& p) { p.tracker.iou_gate = 0; }, "iou_gate");
@@ -248,6 +280,7 @@ TEST(CameraScorer, ParametersAreValidated)
   EXPECT_NO_THROW(p.validate());
   EXPECT_EQ(p.detectors, "ssd");
   EXPECT_EQ(p.max_width, 1920);
+  EXPECT_FALSE(p.full_scan_thread) << "the core is synchronous (deterministic) unless asked";
   p.detectors = "dnn";
   p.dnn.model = "/nonexistent.onnx";
   EXPECT_THROW(CameraScorer bad(p), std::invalid_argument);
