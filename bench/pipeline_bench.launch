@@ -9,8 +9,10 @@
   <arg name="scan" default="" doc="/scan: with the laser scorer"/>
   <arg name="events" doc="the recorder's event CSV"/>
   <arg name="ready" doc="file the recorder writes once every topic is connected"/>
+  <arg name="full_scan_nice" default="" doc="the camera scorer's ~full_scan_nice (empty: its default)"/>
   <arg name="modalities" value="$(eval 'camera,cloud,laser' if arg('scan') else 'camera,cloud')"/>
   <param name="/use_sim_time" value="true"/>
+  <param if="$(eval arg('full_scan_nice') != '')" name="/camera/scorer/full_scan_nice" value="$(arg full_scan_nice)" type="int"/>
   <group if="$(eval arg('layout') == 'sync')">
     <param name="/camera/scorer/full_scan_thread" value="false"/>
     <param name="/camera/scorer/opencv_threads" value="0"/>

@@ -194,7 +194,7 @@ CameraScorer::CameraScorer(const CameraScorerParameters& parameters)
   }
 }
 
-CameraScorer::~CameraScorer() = default;  // the worker joins before its members go
+CameraScorer::~CameraScorer() = default;  // the worker finishes a scan in progress, then joins
 
 void CameraScorer::reset()
 {
