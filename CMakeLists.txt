@@ -138,6 +138,7 @@ target_compile_options(reliability_fusion_laser PRIVATE ${RF_WARNINGS})
 
 # ---- ROS: wrappers, conversions, nodelets, nodes -------------------------------------------------
 add_library(reliability_fusion_ros src/ros/parameters.cpp src/ros/fusion_conversions.cpp src/ros/fusion_ros.cpp
+  src/ros/scorer_ros_common.cpp
   src/ros/markers.cpp src/ros/bag_check.cpp)
 add_dependencies(reliability_fusion_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 target_link_libraries(reliability_fusion_ros reliability_fusion_core reliability_fusion_visualization

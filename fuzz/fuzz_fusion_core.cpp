@@ -8,21 +8,12 @@
 #include <cstring>
 #include <limits>
 
+#include "fuzz_input.h"
 #include "reliability_fusion/fusion/fusion_core.h"
 
 namespace
 {
-/// Reads the next T from the input (zero once it is used up).
-template <class T>
-T take(const uint8_t*& data, std::size_t& size)
-{
-  T v{};
-  const std::size_t n = size < sizeof(T) ? size : sizeof(T);
-  std::memcpy(&v, data, n);
-  data += n;
-  size -= n;
-  return v;
-}
+using reliability_fusion_fuzz::take;
 
 double anyDouble(const uint8_t*& data, std::size_t& size)
 {

@@ -11,20 +11,12 @@
 #include <limits>
 #include <stdexcept>
 
+#include "fuzz_input.h"
 #include "reliability_fusion/ros/laser_scorer_ros.h"
 
 namespace
 {
-template <class T>
-T take(const uint8_t*& data, std::size_t& size)
-{
-  T v{};
-  const std::size_t n = size < sizeof(T) ? size : sizeof(T);
-  std::memcpy(&v, data, n);
-  data += n;
-  size -= n;
-  return v;
-}
+using reliability_fusion_fuzz::take;
 
 // A raw float (NaN, inf, huge, subnormal) when `raw`, else `plausible`.
 float anyFloat(bool raw, float plausible, const uint8_t*& data, std::size_t& size)

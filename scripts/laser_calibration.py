@@ -25,16 +25,6 @@ L2 = 1e-3  # ridge on the standardised weights (the bias is free)
 
 
 
-def usage_or_exit(count):
-    """--help prints what this script is for; a wrong number of arguments is exit status 2."""
-    if any(a in ("-h", "--help") for a in sys.argv[1:]):
-        print(HELP)
-        sys.exit(0)
-    if len(sys.argv) - 1 != count:
-        print("%s: %d arguments expected (see --help)" % (os.path.basename(sys.argv[0]), count), file=sys.stderr)
-        sys.exit(2)
-
-
 HELP = """The laser scorer's leg model, fitted on the leg_tracker recordings (see scripts/calibrate-laser):
   1. leg weights: a class-balanced, L2-regularised logistic regression of the segment terms
      (score_scans --segments: legFeatureVector) of labelled legs against every segment of the
@@ -206,7 +196,7 @@ def reliability_table(y, s, title, balanced):
 
 
 def main():
-    usage_or_exit(5)
+    le.usage_or_exit(HELP, 5)
     tool, data, out, repo, install = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5] == "1"
     os.makedirs(out, exist_ok=True)
     print("1. leg weights from the segments (model-independent terms)")

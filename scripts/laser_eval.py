@@ -23,6 +23,16 @@ LEG_MATCH = 0.15   # m: a segment is a labelled leg when it is the nearest to th
 PAIR_LEGS = 0.8    # m: two labelled legs this close are one person (the pairing's max_pair_distance)
 
 
+def usage_or_exit(help_text, count):
+    """--help prints help_text (what the script is for); a wrong number of arguments is exit status 2."""
+    if any(a in ("-h", "--help") for a in sys.argv[1:]):
+        print(help_text)
+        sys.exit(0)
+    if len(sys.argv) - 1 != count:
+        print("%s: %d arguments expected (see --help)" % (os.path.basename(sys.argv[0]), count), file=sys.stderr)
+        sys.exit(2)
+
+
 def score_scans(workspace):
     return os.path.join(workspace, "devel", "lib", "reliability_fusion", "score_scans")
 

@@ -23,16 +23,6 @@ ARC = ["--fov-min", str(-le.LABEL_FOV_DEG), "--fov-max", str(le.LABEL_FOV_DEG), 
 
 
 
-def usage_or_exit(count):
-    """--help prints what this script is for; a wrong number of arguments is exit status 2."""
-    if any(a in ("-h", "--help") for a in sys.argv[1:]):
-        print(HELP)
-        sys.exit(0)
-    if len(sys.argv) - 1 != count:
-        print("%s: %d arguments expected (see --help)" % (os.path.basename(sys.argv[0]), count), file=sys.stderr)
-        sys.exit(2)
-
-
 HELP = """The laser scorer measured on the leg_tracker recordings (see scripts/measure-laser): score_scans
 with its defaults on every recording, and
   - the demo (people walking around a stationary robot): how the reported person follows
@@ -178,7 +168,7 @@ def plot(rows, person, bag, path, window=40.0):
 
 
 def main():
-    usage_or_exit(3)
+    le.usage_or_exit(HELP, 3)
     tool, data, out = sys.argv[1], sys.argv[2], sys.argv[3]
     os.makedirs(out, exist_ok=True)
     report = ["Laser scorer on the leg_tracker recordings (score_scans defaults; model fitted on positives %s and"

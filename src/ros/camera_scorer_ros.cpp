@@ -74,15 +74,15 @@ cv_bridge::CvImageConstPtr imageToBgr(const sensor_msgs::ImageConstPtr& msg)
 }
 
 CameraScorerRos::CameraScorerRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, const std::string& name)
-  : nh_(nh), pnh_(pnh), name_(name)
+  : common_(nh, pnh, name, { "image", "images" }), pnh_(pnh)
 {
+  common_.input.modality = "camera";
 }
 
 CameraScorerRos::~CameraScorerRos()
 {
   // Stop every source of callbacks before the members they use go away.
-  diagnostics_timer_.stop();
-  image_sub_.shutdown();
+  common_.stop();
   info_sub_.shutdown();
   target_sub_.shutdown();
   score_pub_.shutdown();
@@ -92,9 +92,7 @@ CameraScorerRos::~CameraScorerRos()
 void CameraScorerRos::readParameters()
 {
   CameraScorerParameters& p = parameters_;
-  readParameter(pnh_, "modality", modality_, "a non-empty string");
-  if (modality_.empty())
-    throw std::invalid_argument(parameterError("~modality", "''", "a non-empty string"));
+  readScorerInputParameters(pnh_, common_.input, false);
   readParameter(pnh_, "detectors", p.detectors, "a comma-separated list of ssd, hog, hog_daimler, upperbody, face, dnn");
   readParameter(pnh_, "max_width", p.max_width, "an integer: 0 or >= 64");
   readParameter(pnh_, "full_scan_every", p.full_scan_every, "an integer >= 1");
@@ -142,9 +140,6 @@ void CameraScorerRos::readParameters()
   readParameter(pnh_, "ssd_gain", p.ssd.gain, "a number > 0");
   readParameter(pnh_, "ssd_offset", p.ssd.offset, "a number");
   readParameter(pnh_, "target_timeout", target_timeout_, "a number > 0");
-  readParameter(pnh_, "queue_size", queue_size_, "an integer in [1, 1000]");
-  if (queue_size_ < 1 || queue_size_ > 1000)
-    throw std::invalid_argument(parameterError("~queue_size", std::to_string(queue_size_), "an integer in [1, 1000]"));
   if (!(target_timeout_ > 0.0))
     throw std::invalid_argument(parameterError("~target_timeout", target_timeout_, "> 0 s"));
 }
@@ -164,42 +159,27 @@ void CameraScorerRos::initialize()
     throw std::invalid_argument(std::string("~") + e.what());
   }
 
-  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
-  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh_);
-  it_ = std::make_unique<image_transport::ImageTransport>(nh_);
-  diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_, name_);
-  diagnostics_->setHardwareID("reliability_fusion");
-  diagnostics_->add("camera scorer", this, &CameraScorerRos::diagnose);
-  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) { diagnostics_->update(); });
-
-  std::lock_guard<std::mutex> lock(connect_mutex_);
-  auto connect = [this](const ros::SingleSubscriberPublisher&) { connectCallback(); };
-  auto connect_image = [this](const image_transport::SingleSubscriberPublisher&) { connectCallback(); };
-  score_pub_ = nh_.advertise<ModalityScore>("score", 10, connect, connect);
+  common_.start("camera scorer", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
+  ros::NodeHandle nh = common_.nh();
+  it_ = std::make_unique<image_transport::ImageTransport>(nh);
+  common_.setInput([this] { return score_pub_.getNumSubscribers() > 0 || debug_pub_.getNumSubscribers() > 0; },
+                   [this] {
+                     image_transport::TransportHints hints("raw", ros::TransportHints(), pnh_);
+                     image_sub_ = it_->subscribe("image", static_cast<uint32_t>(common_.input.queue_size),
+                                                 &CameraScorerRos::imageCallback, this, hints);
+                   },
+                   [this] { image_sub_.shutdown(); });
+  auto lock = common_.lockInput();
+  auto connect_image = [this](const image_transport::SingleSubscriberPublisher&) { common_.updateInput(); };
+  score_pub_ = common_.advertise<ModalityScore>("score", 10);
   debug_pub_ = it_->advertise("debug_image", 1, connect_image, connect_image);
-  info_sub_ = nh_.subscribe<sensor_msgs::CameraInfo>("camera_info", 1,
-                                                     [this](const sensor_msgs::CameraInfoConstPtr& m) { infoCallback(m); });
-  target_sub_ = nh_.subscribe<geometry_msgs::PointStamped>(
+  info_sub_ = nh.subscribe<sensor_msgs::CameraInfo>("camera_info", 1,
+                                                    [this](const sensor_msgs::CameraInfoConstPtr& m) { infoCallback(m); });
+  target_sub_ = nh.subscribe<geometry_msgs::PointStamped>(
       "target", 1, [this](const geometry_msgs::PointStamped::ConstPtr& m) { targetCallback(m); });
-  ROS_INFO("%s: camera scorer (%s, whole-frame pass %s) on %s -> %s", name_.c_str(), p.detectors.c_str(),
-           p.full_scan_thread ? "on its own thread" : "in the image callback", nh_.resolveName("image").c_str(),
+  ROS_INFO("%s: camera scorer (%s, whole-frame pass %s) on %s -> %s", common_.name().c_str(), p.detectors.c_str(),
+           p.full_scan_thread ? "on its own thread" : "in the image callback", nh.resolveName("image").c_str(),
            score_pub_.getTopic().c_str());
-}
-
-void CameraScorerRos::connectCallback()
-{
-  std::lock_guard<std::mutex> lock(connect_mutex_);
-  const bool wanted = score_pub_.getNumSubscribers() > 0 || debug_pub_.getNumSubscribers() > 0;
-  if (wanted && !image_sub_)
-  {
-    image_transport::TransportHints hints("raw", ros::TransportHints(), pnh_);
-    image_sub_ = it_->subscribe("image", static_cast<uint32_t>(queue_size_), &CameraScorerRos::imageCallback, this,
-                                hints);
-  }
-  else if (!wanted && image_sub_)
-  {
-    image_sub_.shutdown();
-  }
 }
 
 void CameraScorerRos::infoCallback(const sensor_msgs::CameraInfoConstPtr& msg)
@@ -214,7 +194,7 @@ void CameraScorerRos::targetCallback(const geometry_msgs::PointStamped::ConstPtr
   if (!std::isfinite(msg->point.x) || !std::isfinite(msg->point.y) || !std::isfinite(msg->point.z))
   {
     ++bad_targets_;
-    ROS_WARN_THROTTLE(5.0, "%s: ignored a non-finite target", name_.c_str());
+    common_.warn("target", "ignored a non-finite target");
     return;
   }
   target_ = msg;
@@ -240,14 +220,14 @@ std::optional<cv::Point2d> CameraScorerRos::projectTarget(const std_msgs::Header
     else
     {
       in.header.stamp = ros::Time(0);
-      tf_buffer_->transform(in, out, header.frame_id);
+      common_.tf().transform(in, out, header.frame_id);
     }
   }
   catch (const tf2::TransformException& e)
   {
-    ++tf_failures_;
-    ROS_WARN_THROTTLE(5.0, "%s: cannot bring the target from %s into %s: %s", name_.c_str(),
-                      target_->header.frame_id.c_str(), header.frame_id.c_str(), e.what());
+    ++common_.tf_failures;
+    common_.warn("transform", "cannot bring the target from " + target_->header.frame_id + " into " + header.frame_id + ": " +
+                 e.what());
     return std::nullopt;
   }
   if (!(out.point.z > 0.0))
@@ -285,9 +265,7 @@ void CameraScorerRos::processImage(const sensor_msgs::ImageConstPtr& msg)
   }
   catch (const std::exception& e)  // std::invalid_argument from the checks, cv::Exception from OpenCV
   {
-    ++bad_images_;
-    last_bad_image_ = e.what();
-    ROS_WARN_THROTTLE(5.0, "%s: skipped an image: %s", name_.c_str(), e.what());
+    common_.skip(e.what());
     return;
   }
   last_processing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -300,7 +278,7 @@ void CameraScorerRos::processImage(const sensor_msgs::ImageConstPtr& msg)
   ++frames_;
   ModalityScore::Ptr out(new ModalityScore);
   out->header = msg->header;
-  out->modality = modality_;
+  out->modality = common_.input.modality;
   out->detected = s.detected;
   out->score = static_cast<float>(s.score);
   out->track_id = s.track_id;
@@ -339,11 +317,7 @@ void CameraScorerRos::processImage(const sensor_msgs::ImageConstPtr& msg)
 void CameraScorerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
 {
   std::lock_guard<std::mutex> lock(mutex_);
-  status.add("frames", static_cast<unsigned>(frames_));
   status.add("detected frames", static_cast<unsigned>(detected_frames_));
-  status.add("bad images", static_cast<unsigned>(bad_images_));
-  status.add("last bad image", last_bad_image_);
-  status.add("target transform failures", static_cast<unsigned>(tf_failures_));
   status.add("bad targets", static_cast<unsigned>(bad_targets_));
   status.add("associated with target", static_cast<unsigned>(associated_));
   status.add("full scans", static_cast<unsigned>(scorer_->fullScans()));
@@ -353,14 +327,9 @@ void CameraScorerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
   status.add("frames before the first scan", static_cast<unsigned>(unscored_));
   status.addf("processing (ms)", "%.1f", last_processing_ms_);
   status.addf("processing max (ms)", "%.1f", max_processing_ms_);
+  common_.summarize(status, frames_, "frames", "target transform failures");
   if (scorer_->scanErrors() > 0)
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "whole-frame scans fail: " + scorer_->lastScanError());
-  else if (bad_images_ > 0 && frames_ == 0)
-    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "every image was unusable: " + last_bad_image_);
-  else if (bad_images_ > 0)
-    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "some images were skipped: " + last_bad_image_);
-  else
-    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "scoring");
 }
 
 }  // namespace reliability_fusion

@@ -6,7 +6,6 @@
 
 #include <geometry_msgs/PointStamped.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
-#include <tf2_eigen/tf2_eigen.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include "reliability_fusion/common/parameter_error.h"
@@ -123,76 +122,41 @@ LaserScorerParameters readLaserScorerParameters(const ros::NodeHandle& pnh)
 }
 
 LaserScorerRos::LaserScorerRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, const std::string& name)
-  : nh_(nh), pnh_(pnh), name_(name)
+  : common_(nh, pnh, name, { "scan", "scans" })
 {
+  common_.input.modality = "laser";
 }
 
 LaserScorerRos::~LaserScorerRos()
 {
-  diagnostics_timer_.stop();
-  scan_sub_.shutdown();
+  common_.stop();  // no callback after this line
 }
 
 void LaserScorerRos::initialize()
 {
-  readParameter(pnh_, "modality", modality_, "a non-empty string");
-  if (modality_.empty())
-    throw std::invalid_argument(parameterError("~modality", "''", "a non-empty string"));
-  readParameter(pnh_, "base_frame", base_frame_, "a frame id (empty: no transform)");
-  readParameter(pnh_, "transform_timeout", transform_timeout_, "a number in [0, 1] s");
-  if (!(transform_timeout_ >= 0.0 && transform_timeout_ <= 1.0))
-    throw std::invalid_argument(parameterError("~transform_timeout", transform_timeout_, "in [0, 1] s"));
-  readParameter(pnh_, "queue_size", queue_size_, "an integer in [1, 1000]");
-  if (queue_size_ < 1 || queue_size_ > 1000)
-    throw std::invalid_argument(parameterError("~queue_size", std::to_string(queue_size_), "an integer in [1, 1000]"));
-  parameters_ = readLaserScorerParameters(pnh_);
+  readScorerInputParameters(common_.pnh(), common_.input, true);
+  parameters_ = readLaserScorerParameters(common_.pnh());
   scorer_ = std::make_unique<LaserScorer>(parameters_);
-  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
-  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh_);
-  diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_, name_);
-  diagnostics_->setHardwareID("reliability_fusion");
-  diagnostics_->add("laser scorer", this, &LaserScorerRos::diagnose);
-  diagnostics_timer_ =
-      nh_.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) { diagnostics_->update(); });
-  std::lock_guard<std::mutex> lock(connect_mutex_);
-  auto connect = [this](const ros::SingleSubscriberPublisher&) { connectCallback(); };
-  score_pub_ = nh_.advertise<ModalityScore>("score", 10, connect, connect);
-  target_pub_ = nh_.advertise<geometry_msgs::PointStamped>("target", 10, connect, connect);
-  segments_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("segments", 2, connect, connect);
-  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("markers", 2, connect, connect);
-  ROS_INFO("%s: laser scorer on %s -> %s (base frame '%s')", name_.c_str(), nh_.resolveName("scan").c_str(),
-           score_pub_.getTopic().c_str(), base_frame_.c_str());
-}
-
-void LaserScorerRos::connectCallback()
-{
-  std::lock_guard<std::mutex> lock(connect_mutex_);
-  const bool wanted = score_pub_.getNumSubscribers() + target_pub_.getNumSubscribers() +
-                          segments_pub_.getNumSubscribers() + markers_pub_.getNumSubscribers() >
-                      0;
-  if (wanted && !scan_sub_)
-    scan_sub_ = nh_.subscribe<sensor_msgs::LaserScan>("scan", static_cast<uint32_t>(queue_size_),
-                                                      &LaserScorerRos::scanCallback, this);
-  else if (!wanted && scan_sub_)
-    scan_sub_.shutdown();
-}
-
-std::optional<Eigen::Isometry3d> LaserScorerRos::toBase(const std_msgs::Header& header)
-{
-  if (base_frame_.empty() || header.frame_id == base_frame_)
-    return Eigen::Isometry3d::Identity();
-  try
-  {
-    return tf2::transformToEigen(
-        tf_buffer_->lookupTransform(base_frame_, header.frame_id, header.stamp, ros::Duration(transform_timeout_)));
-  }
-  catch (const tf2::TransformException& e)
-  {
-    ++tf_failures_;
-    ROS_WARN_THROTTLE(5.0, "%s: no transform %s -> %s (%s): scores are published without a position",
-                      name_.c_str(), header.frame_id.c_str(), base_frame_.c_str(), e.what());
-    return std::nullopt;
-  }
+  common_.start("laser scorer", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
+  ros::NodeHandle nh = common_.nh();
+  common_.setInput(
+      [this] {
+        return score_pub_.getNumSubscribers() + target_pub_.getNumSubscribers() + segments_pub_.getNumSubscribers() +
+                   markers_pub_.getNumSubscribers() >
+               0;
+      },
+      [this, nh]() mutable {
+        scan_sub_ = nh.subscribe<sensor_msgs::LaserScan>("scan", static_cast<uint32_t>(common_.input.queue_size),
+                                                         &LaserScorerRos::scanCallback, this);
+      },
+      [this] { scan_sub_.shutdown(); });
+  auto lock = common_.lockInput();
+  score_pub_ = common_.advertise<ModalityScore>("score", 10);
+  target_pub_ = common_.advertise<geometry_msgs::PointStamped>("target", 10);
+  segments_pub_ = common_.advertise<sensor_msgs::PointCloud2>("segments", 2);
+  markers_pub_ = common_.advertise<visualization_msgs::MarkerArray>("markers", 2);
+  ROS_INFO("%s: laser scorer on %s -> %s (base frame '%s')", common_.name().c_str(), nh.resolveName("scan").c_str(),
+           score_pub_.getTopic().c_str(), common_.input.base_frame.c_str());
 }
 
 void LaserScorerRos::scanCallback(const sensor_msgs::LaserScanConstPtr& msg)
@@ -202,9 +166,7 @@ void LaserScorerRos::scanCallback(const sensor_msgs::LaserScanConstPtr& msg)
   const std::string error = checkScan(scan, parameters_.max_beams);
   if (!error.empty())
   {
-    ++bad_scans_;
-    last_bad_scan_ = error;
-    ROS_WARN_THROTTLE(5.0, "%s: skipped a malformed scan: %s", name_.c_str(), error.c_str());
+    common_.skip(error, "a malformed scan");
     return;
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -215,9 +177,7 @@ void LaserScorerRos::scanCallback(const sensor_msgs::LaserScanConstPtr& msg)
   }
   catch (const std::exception& e)
   {
-    ++bad_scans_;
-    last_bad_scan_ = e.what();
-    ROS_WARN_THROTTLE(5.0, "%s: skipped a scan: %s", name_.c_str(), e.what());
+    common_.skip(e.what());
     return;
   }
   last_processing_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -230,16 +190,17 @@ void LaserScorerRos::scanCallback(const sensor_msgs::LaserScanConstPtr& msg)
   for (const auto& c : r.people)
     last_people_ += c.selected ? 1 : 0;
   if (r.time_jump)
-    ROS_WARN_THROTTLE(5.0, "%s: the scan stamps went backwards: the track was reset", name_.c_str());
+    common_.warn("time", "the scan stamps went backwards: the track was reset");
 
   ModalityScore::Ptr score(new ModalityScore);
   score->header = msg->header;
-  score->modality = modality_;
+  score->modality = common_.input.modality;
   score->detected = r.detected;
   score->score = r.detected ? r.score : 0.0f;
   score->track_id = r.track_id;
   // looked up for every scan, so that the diagnostics show a missing transform before anyone is seen
-  const std::optional<Eigen::Isometry3d> to_base = toBase(msg->header);
+  const std::optional<Eigen::Isometry3d> to_base =
+      common_.toBase(msg->header, "scores are published without a position");
   if (r.detected)
   {
     // the target goes out in the scan's frame when ~base_frame cannot be reached (the camera
@@ -247,8 +208,8 @@ void LaserScorerRos::scanCallback(const sensor_msgs::LaserScanConstPtr& msg)
     const Eigen::Vector3d p = to_base ? Eigen::Vector3d(*to_base * r.position.cast<double>()) : r.position.cast<double>();
     geometry_msgs::PointStamped::Ptr target(new geometry_msgs::PointStamped);
     target->header = msg->header;
-    if (to_base && !base_frame_.empty())
-      target->header.frame_id = base_frame_;
+    if (to_base && !common_.input.base_frame.empty())
+      target->header.frame_id = common_.input.base_frame;
     target->point.x = p.x();
     target->point.y = p.y();
     target->point.z = p.z();
@@ -328,22 +289,13 @@ void LaserScorerRos::publishDebug(const std_msgs::Header& header, const LaserSco
 void LaserScorerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
 {
   std::lock_guard<std::mutex> lock(mutex_);
-  status.add("scans", static_cast<unsigned>(scans_));
   status.add("detected scans", static_cast<unsigned>(detected_));
-  status.add("bad scans", static_cast<unsigned>(bad_scans_));
-  status.add("last bad scan", last_bad_scan_);
-  status.add("transform failures", static_cast<unsigned>(tf_failures_));
   status.add("time jumps", static_cast<unsigned>(time_jumps_));
   status.add("track switches", static_cast<unsigned>(switches_));
   status.add("segments (last scan)", static_cast<unsigned>(last_segments_));
   status.add("people (last scan)", static_cast<unsigned>(last_people_));
   status.addf("processing (ms)", "%.2f", last_processing_ms_);
-  if (bad_scans_ > 0 && scans_ == 0)
-    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "no usable scan: " + last_bad_scan_);
-  else if (bad_scans_ > 0 || tf_failures_ > 0)
-    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "some scans were skipped or had no transform");
-  else
-    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "scoring");
+  common_.summarize(status, scans_);
 }
 
 }  // namespace reliability_fusion

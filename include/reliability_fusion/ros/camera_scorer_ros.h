@@ -17,11 +17,10 @@
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
-#include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include "reliability_fusion/ModalityScore.h"
 #include "reliability_fusion/camera/camera_scorer.h"
+#include "reliability_fusion/ros/scorer_ros_common.h"
 
 namespace reliability_fusion
 {
@@ -51,7 +50,6 @@ public:
 
 private:
   void readParameters();
-  void connectCallback();
   void imageCallback(const sensor_msgs::ImageConstPtr& msg);
   void processImage(const sensor_msgs::ImageConstPtr& msg);
   void infoCallback(const sensor_msgs::CameraInfoConstPtr& msg);
@@ -61,13 +59,9 @@ private:
 
   // Declared first, destroyed last: callbacks still running during destruction may lock them.
   mutable std::mutex mutex_;
-  std::mutex connect_mutex_;
-  ros::NodeHandle nh_;
+  ScorerRosCommon common_;  ///< ~modality, ~queue_size, tf2, diagnostics, the lazy input, skip counters
   ros::NodeHandle pnh_;
-  std::string name_;
-  std::string modality_ = "camera";
   double target_timeout_ = 0.5;
-  int queue_size_ = 1;  ///< image queue: 1 = always the newest frame (drop the rest)
   int opencv_threads_ = 1;  ///< cv::setNumThreads (process-wide) at load; 0 leaves OpenCV's own
   CameraScorerParameters parameters_;
   std::unique_ptr<CameraScorer> scorer_;
@@ -76,18 +70,13 @@ private:
   image_transport::Publisher debug_pub_;
   ros::Publisher score_pub_;
   ros::Subscriber info_sub_, target_sub_;
-  ros::WallTimer diagnostics_timer_;
-  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   image_geometry::PinholeCameraModel camera_model_;
   bool have_camera_info_ = false;
   geometry_msgs::PointStamped::ConstPtr target_;
   sensor_msgs::ImageConstPtr last_image_;
   // counters
-  std::uint64_t frames_ = 0, detected_frames_ = 0, bad_images_ = 0, tf_failures_ = 0, associated_ = 0, bad_targets_ = 0;
+  std::uint64_t frames_ = 0, detected_frames_ = 0, associated_ = 0, bad_targets_ = 0;
   std::uint64_t unscored_ = 0;  ///< frames before the first whole-frame scan's verdict (asynchronous)
-  std::string last_bad_image_;
   double last_processing_ms_ = 0.0, max_processing_ms_ = 0.0;
 };
 

@@ -9,14 +9,12 @@
 #include <string>
 
 #include <Eigen/Geometry>
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
-#include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include "reliability_fusion/ModalityScore.h"
 #include "reliability_fusion/laser/laser_scorer.h"
+#include "reliability_fusion/ros/scorer_ros_common.h"
 
 namespace reliability_fusion
 {
@@ -39,30 +37,17 @@ public:
   void initialize();
 
 private:
-  void connectCallback();
   void scanCallback(const sensor_msgs::LaserScanConstPtr& msg);
-  std::optional<Eigen::Isometry3d> toBase(const std_msgs::Header& header);
   void publishDebug(const std_msgs::Header& header, const LaserScore& r);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   mutable std::mutex mutex_;
-  std::mutex connect_mutex_;
-  ros::NodeHandle nh_, pnh_;
-  std::string name_;
-  std::string modality_ = "laser";
-  std::string base_frame_ = "base_link";
-  double transform_timeout_ = 0.05;
-  int queue_size_ = 1;
+  ScorerRosCommon common_;  ///< ~modality, ~base_frame, tf2, diagnostics, the lazy input, skip counters
   LaserScorerParameters parameters_;
   std::unique_ptr<LaserScorer> scorer_;
-  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   ros::Subscriber scan_sub_;
   ros::Publisher score_pub_, target_pub_, segments_pub_, markers_pub_;
-  ros::WallTimer diagnostics_timer_;
-  std::uint64_t scans_ = 0, detected_ = 0, bad_scans_ = 0, tf_failures_ = 0, time_jumps_ = 0, switches_ = 0;
-  std::string last_bad_scan_;
+  std::uint64_t scans_ = 0, detected_ = 0, time_jumps_ = 0, switches_ = 0;
   double last_processing_ms_ = 0.0;
   std::size_t last_segments_ = 0, last_people_ = 0;
 };
