@@ -145,7 +145,7 @@ target_link_libraries(reliability_fusion_ros reliability_fusion_core reliability
   ${catkin_LIBRARIES} bz2)
 target_compile_options(reliability_fusion_ros PRIVATE ${RF_WARNINGS})
 
-add_library(reliability_fusion_camera_ros src/ros/camera_scorer_ros.cpp)
+add_library(reliability_fusion_camera_ros src/ros/camera_scorer_ros.cpp src/ros/image_conversion.cpp)
 add_dependencies(reliability_fusion_camera_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(reliability_fusion_camera_ros reliability_fusion_camera reliability_fusion_ros
   ${catkin_LIBRARIES})

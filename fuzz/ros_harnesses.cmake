@@ -68,3 +68,17 @@ foreach(t fuzz_pcd_file fuzz_cloud_conversion fuzz_laser_scan fuzz_leg_model fuz
           make_seeds)
   target_include_directories(${t} SYSTEM PRIVATE ${RF_ROS_INCLUDES})
 endforeach()
+
+# Images: the camera's Image conversion (cv_bridge) and score_video's file reader (OpenCV's decoders).
+find_path(RF_OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4)
+if(RF_OPENCV_INCLUDE AND EXISTS /usr/include/cv_bridge/cv_bridge.h)
+  add_library(rf_fuzz_image STATIC ${ROOT}/src/ros/image_conversion.cpp ${ROOT}/src/camera/image_files.cpp)
+  target_include_directories(rf_fuzz_image SYSTEM PUBLIC ${RF_ROS_INCLUDES} ${RF_OPENCV_INCLUDE})
+  target_link_libraries(rf_fuzz_image rf_fuzz_core cv_bridge opencv_imgcodecs opencv_imgproc opencv_core ${RF_ROS_LIBS})
+  rf_fuzzer(fuzz_image_conversion fuzz_image_conversion.cpp)
+  target_link_libraries(fuzz_image_conversion rf_fuzz_image)
+  rf_fuzzer(fuzz_image_file fuzz_image_file.cpp)
+  target_link_libraries(fuzz_image_file rf_fuzz_image)
+else()
+  message(WARNING "fuzz: OpenCV or cv_bridge headers missing: the image harnesses are not built")
+endif()

@@ -20,18 +20,11 @@
 
 #include "reliability_fusion/ModalityScore.h"
 #include "reliability_fusion/camera/camera_scorer.h"
+#include "reliability_fusion/ros/image_conversion.h"
 #include "reliability_fusion/ros/scorer_ros_common.h"
 
 namespace reliability_fusion
 {
-
-/// The image as 8-bit BGR through cv_bridge: bgr8 shared (the Mat points into the message's data,
-/// no copy), every other encoding cv_bridge turns into bgr8 (rgb8, bgra8, rgba8, mono8, mono16 of
-/// either byte order (swapped here first: cv_bridge 1.16 loses the channel count of a swapped
-/// image), bayer_*, yuv422, ...) converted. Throws std::invalid_argument with one line on an empty
-/// image, an unknown encoding, data whose size is not height x step (step >= width x bytes per
-/// pixel), or an encoding cv_bridge cannot turn into bgr8 (e.g. 32FC1).
-cv_bridge::CvImageConstPtr imageToBgr(const sensor_msgs::ImageConstPtr& msg);
 
 class CameraScorerRos
 {
