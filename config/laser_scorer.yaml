@@ -26,8 +26,8 @@ pairing: grid              # grid or all_pairs (the same result; all_pairs is th
 
 # ---- Tracks ----------------------------------------------------------------------------------
 track_score: 0.2           # least candidate score that starts a track ...
-match_score: 0.05          # ... and that continues one
-gate: 0.35                 # m around the constant-velocity prediction ...
+match_score: 0.1           # ... and that continues one
+gate: 0.3                  # m around the constant-velocity prediction ...
 gate_growth: 0.5           # ... plus this many m per second unseen
 lost_time: 1.0             # s unseen before a track is dropped
 confirm_scans: 3           # times seen before a track can be the person

@@ -41,7 +41,7 @@ void usage()
          "  --min-range M (0.3)  --max-range M (10)  --jump-distance M (0.13)  --max-gap-beams N (1)\n"
          "  --leg-min P (0.05)  --max-pair-distance M (0.8)\n"
          "  --fov-min DEG --fov-max DEG (-180 180)  --fov-range M (10)   the field a track starts in\n"
-         "  --start-score S (0)  --track-score S (0.2)  --match-score S (0.05)  --gate M (0.35)  --lost-time S (1)\n"
+         "  --start-score S (0)  --track-score S (0.2)  --match-score S (0.1)  --gate M (0.3)  --lost-time S (1)\n"
          "  --confirm-scans N (3)  --switch-scans N (3)  --switch-margin S (0.2)\n"
          "  --ego-motion 0|1 (1)     the laser's own motion from scan matching (0: the laser stands still)\n"
          "  --segments FILE          also write every segment's features (scan,stamp,segment,...)\n"

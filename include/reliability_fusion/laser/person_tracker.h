@@ -24,8 +24,8 @@ struct PersonTrackerParameters
 {
   // every candidate's track
   float track_score = 0.2f;     ///< least candidate score that starts a track ...
-  float match_score = 0.05f;    ///< ... and that continues one
-  float gate = 0.35f;           ///< m around the prediction ...
+  float match_score = 0.1f;     ///< ... and that continues one (0.1: a weak candidate does not carry a track along furniture)
+  float gate = 0.3f;            ///< m around the prediction ...
   float gate_growth = 0.5f;     ///< ... plus this many m per second since the track was last seen
   float lost_time = 1.0f;       ///< s unseen before a track is dropped
   int confirm_scans = 3;        ///< times seen before a track may be the person
