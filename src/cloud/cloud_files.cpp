@@ -428,7 +428,16 @@ std::vector<Eigen::Vector3f> readPcdFile(const std::string& path)
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // one line of error, ours
   pcl::PCLPointCloud2 cloud;
   pcl::PCDReader reader;
-  if (reader.read(path, cloud) < 0)
+  int read = -1;
+  try
+  {
+    read = reader.read(path, cloud);
+  }
+  catch (const std::exception& e)  // PCL 1.11 throws std::out_of_range on a short ASCII row (a NUL in it)
+  {
+    fail("'" + path + "': PCL's PCD reader failed on its data (" + e.what() + ")");
+  }
+  if (read < 0)
     fail("'" + path + "': PCL's PCD reader refused its data (damaged or truncated?)");
   if (static_cast<std::uint64_t>(cloud.width) * cloud.height != h.points || cloud.point_step != h.point_step)
     fail("'" + path + "': PCL's PCD reader read another layout than its header says");
