@@ -29,11 +29,12 @@ void removeFile()
 }
 
 // One Bag for the whole run: its constructor loads rosbag's encryptor plugins (slow); the tools
-// construct one per run too.
+// construct one per run too. Never destroyed: destroying it unloads the plugin library, and what
+// rosbag 1.15.9 (Debian 11) leaves of the plugin's objects then shows as leaks of an unknown module.
 rosbag::Bag& theBag()
 {
-  static rosbag::Bag bag;
-  return bag;
+  static rosbag::Bag* bag = new rosbag::Bag;
+  return *bag;
 }
 
 void readTopic(const std::string& topic, bool clouds)

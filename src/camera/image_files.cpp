@@ -152,13 +152,16 @@ cv::Mat readImageFile(const std::string& path)
   requireRegularFile(path);
   if (truncatedPng(path))
     throw std::runtime_error("'" + path + "': a truncated PNG (no IEND chunk at its end)");
-  if (const auto size = imageHeaderSize(path))
-  {
-    checkFrameSize(path, *size);
-    if (size->area() == 0)
-      throw std::runtime_error("'" + path + "': the header declares an empty image (" + std::to_string(size->width) +
-                               "x" + std::to_string(size->height) + ")");
-  }
+  // Only the formats whose header is checked here reach OpenCV: other decoders fail hard on a
+  // damaged file (Debian 11's OpenCV decodes DICOM through GDCM, which aborts the process).
+  const auto size = imageHeaderSize(path);
+  if (!size)
+    throw std::runtime_error("'" + path + "': not a PNG, JPEG, BMP or PNM image with a readable header (the formats "
+                             "score_video decodes)");
+  checkFrameSize(path, *size);
+  if (size->area() == 0)
+    throw std::runtime_error("'" + path + "': the header declares an empty image (" + std::to_string(size->width) +
+                             "x" + std::to_string(size->height) + ")");
   cv::Mat image;
   try
   {

@@ -25,9 +25,10 @@ std::optional<cv::Size> imageHeaderSize(const std::string& path);
 /// True when OpenCV has a decoder for the file's signature (an image, not a video).
 bool isImageFile(const std::string& path);
 
-/// Decodes an image file into 8-bit BGR. Throws std::runtime_error "'PATH': ..." when the file is
-/// missing, not a regular file, declares a size beyond the limits above (before decoding), or does
-/// not decode (truncated, corrupt).
+/// Decodes a PNG, JPEG, BMP or PNM file into 8-bit BGR. Throws std::runtime_error "'PATH': ..."
+/// when the file is missing, not a regular file, not one of those formats with a readable header
+/// (other OpenCV decoders are never reached: some abort on a damaged file), declares a size beyond
+/// the limits above (before decoding), or does not decode (truncated, corrupt).
 cv::Mat readImageFile(const std::string& path);
 
 /// Throws std::runtime_error "'PATH': ..." when `frame` is beyond the limits above.

@@ -80,7 +80,13 @@ TEST(ScoreVideo, EveryBadInputEndsWithExitTwoAndOneLineNamingTheFile)
   write(dir + "/empty.avi", "");
   write(dir + "/text.avi", "not a video\n");
   ::mkdir((dir + "/folder").c_str(), 0700);
+  ASSERT_TRUE(cv::imwrite(dir + "/photo.tiff", cv::Mat(20, 30, CV_8UC3, cv::Scalar::all(90))));
+  // a PNM signature with a garbled header, and a DICOM tag at byte 128 (Debian 11's OpenCV handed
+  // such a file to GDCM, which aborted the process)
+  write(dir + "/garbled.pgm", std::string("P5#?") + std::string(124, '\x16') + "DICM(\xff");
   const std::vector<std::pair<std::string, std::string>> cases{
+    { "photo.tiff", "not a PNG, JPEG, BMP or PNM image with a readable header" },
+    { "garbled.pgm", "not a PNG, JPEG, BMP or PNM image with a readable header" },
     { "wide.png", "degenerate frame 20000x1: 1920x0 px after the max_width downscale" },
     { "truncated.png", "a truncated PNG" },
     { "huge.png", "beyond the limit" },
