@@ -13,20 +13,16 @@
 
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
-#include <unistd.h>
 
+#include "fuzz_input.h"
 #include "reliability_fusion/ros/bag_input.h"
 #include "reliability_fusion/ros/conversions.h"
 #include "reliability_fusion/ros/laser_scorer_ros.h"
 
 namespace
 {
-std::string path;
-
-void removeFile()
-{
-  std::remove(path.c_str());
-}
+const reliability_fusion_fuzz::ScratchFile scratch("bag", ".bag");
+const std::string& path = scratch.path();
 
 // One Bag for the whole run: its constructor loads rosbag's encryptor plugins (slow); the tools
 // construct one per run too. Never destroyed: destroying it unloads the plugin library, and what
@@ -63,20 +59,9 @@ void readTopic(const std::string& topic, bool clouds)
 }
 }  // namespace
 
-extern "C" int LLVMFuzzerInitialize(int*, char***)
-{
-  const char* tmp = std::getenv("TMPDIR");
-  path = std::string(tmp ? tmp : "/tmp") + "/rf_fuzz_bag_" + std::to_string(::getpid()) + ".bag";
-  std::atexit(removeFile);
-  return 0;
-}
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
 {
-  {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  }
+  scratch.write(data, size);
   for (const bool clouds : { true, false })
   {
     try

@@ -11,34 +11,19 @@
 #include <stdexcept>
 #include <string>
 
-#include <unistd.h>
 
+#include "fuzz_input.h"
 #include "reliability_fusion/camera/image_files.h"
 
 namespace
 {
-std::string path;
-
-void removeFile()
-{
-  std::remove(path.c_str());
-}
+const reliability_fusion_fuzz::ScratchFile scratch("image", ".img");
+const std::string& path = scratch.path();
 }  // namespace
-
-extern "C" int LLVMFuzzerInitialize(int*, char***)
-{
-  const char* tmp = std::getenv("TMPDIR");
-  path = std::string(tmp ? tmp : "/tmp") + "/rf_fuzz_image_" + std::to_string(::getpid()) + ".img";
-  std::atexit(removeFile);
-  return 0;
-}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
 {
-  {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  }
+  scratch.write(data, size);
   try
   {
     const cv::Mat image = reliability_fusion::readImageFile(path);

@@ -11,18 +11,14 @@
 #include <stdexcept>
 #include <string>
 
-#include <unistd.h>
 
+#include "fuzz_input.h"
 #include "reliability_fusion/laser/laser_scorer.h"
 
 namespace
 {
-std::string path;
-
-void removeFile()
-{
-  std::remove(path.c_str());
-}
+const reliability_fusion_fuzz::ScratchFile scratch("leg_model", ".yaml");
+const std::string& path = scratch.path();
 
 // 361 beams over 180 degrees: a wall at 4 m and two leg-sized blobs at 2 m.
 reliability_fusion::PlanarScan twoLegs(double stamp)
@@ -43,20 +39,9 @@ reliability_fusion::PlanarScan twoLegs(double stamp)
 }
 }  // namespace
 
-extern "C" int LLVMFuzzerInitialize(int*, char***)
-{
-  const char* tmp = std::getenv("TMPDIR");
-  path = std::string(tmp ? tmp : "/tmp") + "/rf_fuzz_leg_model_" + std::to_string(::getpid()) + ".yaml";
-  std::atexit(removeFile);
-  return 0;
-}
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
 {
-  {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  }
+  scratch.write(data, size);
   reliability_fusion::LaserScorerParameters p;
   p.ego_motion = false;  // the model does not enter scan matching (fuzz_laser_scan covers it)
   try

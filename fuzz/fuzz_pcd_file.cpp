@@ -12,27 +12,15 @@
 #include <stdexcept>
 #include <string>
 
-#include <unistd.h>
 
+#include "fuzz_input.h"
 #include "reliability_fusion/cloud/cloud_files.h"
 
 namespace
 {
-std::string path;
-
-void removeFile()
-{
-  std::remove(path.c_str());
-}
+const reliability_fusion_fuzz::ScratchFile scratch("pcd", ".pcd");
+const std::string& path = scratch.path();
 }  // namespace
-
-extern "C" int LLVMFuzzerInitialize(int*, char***)
-{
-  const char* tmp = std::getenv("TMPDIR");
-  path = std::string(tmp ? tmp : "/tmp") + "/rf_fuzz_pcd_" + std::to_string(::getpid()) + ".pcd";
-  std::atexit(removeFile);
-  return 0;
-}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
 {
@@ -51,10 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size)
   catch (const std::runtime_error&)
   {
   }
-  {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  }
+  scratch.write(data, size);
   try
   {
     const auto points = reliability_fusion::readPcdFile(path);

@@ -11,44 +11,13 @@
 
 #include "reliability_fusion/fusion/fusion_core.h"
 
+#include "core_frames.h"
+
 using namespace reliability_fusion;
 
-namespace
-{
-FusionParameters thesisParameters(std::size_t window = 2)
-{
-  FusionParameters p;  // prior 0.5 / 0.05, eps 1e-6, q 0, theta 0.75
-  p.window = window;
-  return p;
-}
-constexpr double kEps = 1e-6;
-
-/// Feeds a core frame by frame: every score of a frame is stamped at the frame's time, the step
-/// follows at the same time, and the next frame is 0.1 s later.
-class Frames
-{
-public:
-  explicit Frames(FusionCore& core) : core_(core) {}
-  InputStatus add(std::size_t m, double score)
-  {
-    ScoreInput in;
-    in.stamp = t_;
-    in.score = score;
-    return core_.addScore(m, in, t_);
-  }
-  FusionResult step()
-  {
-    const FusionResult r = core_.step(t_);
-    t_ += 0.1;
-    return r;
-  }
-  double time() const { return t_; }
-
-private:
-  FusionCore& core_;
-  double t_ = 100.0;
-};
-}  // namespace
+using core_frames::Frames;
+using core_frames::kEps;
+using core_frames::thesisParameters;
 
 TEST(FusionCoreRules, NotDetectedIsMissingInThesisModeAndZeroOnRequest)
 {
