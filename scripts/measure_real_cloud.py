@@ -241,25 +241,41 @@ def tue(path, tool, fov, range_limit, extra):
     return result
 
 
+# The five people of pcl_five_people/five_people.pcd, labelled here from its colour image and
+# depth: (x, z) in the optical frame (x right, z forward), the middle of each body (the visible
+# back's median + 0.1 m). Left to right: green shirt, the woman beside him, white shirt, grey
+# shirt, dark shirt (nearest). The rest of the scene (corridor walls, a white screen 4.7 m ahead,
+# a poster board) holds no person.
+FIVE_PEOPLE = [(-0.85, 2.12), (-0.53, 2.43), (-0.04, 2.88), (0.31, 2.65), (0.75, 1.91)]
+PERSON_RADIUS = 0.5  # m: a cluster whose centroid is this close to a labelled person is that person
+
+
 def pcl_five_people(path, tool, fov, range_limit, extra):
     """pcl_five_people/five_people.pcd: an organized Kinect cloud (optical frame) of five people walking
-    away down a corridor 1.5-4 m away; unlabelled: clusters scoring >= 0.5 are counted (up to 5
-    found), the tracked cluster must be within 1-5 m ahead."""
+    away down a corridor 1.8-2.9 m away, two pairs of them shoulder to shoulder; labelled here
+    (FIVE_PEOPLE): a person is found when a cluster scoring >= 0.5 has its centroid within
+    PERSON_RADIUS (one cluster may hold a pair), any other cluster scoring >= 0.5 is a false
+    positive, the tracked cluster must be a person."""
     pcd = os.path.join(path, 'five_people.pcd')
     if not os.path.exists(pcd):
         return None
     result = Result('pcl_five_people')
-    result.false_positives = None
     result.far_people = None
     tracks, frames = run_score_clouds(tool, [pcd, '--up-axis', '-y'], extra)
     clusters = frames[0]
+    near = lambda c, px, pz: math.hypot(c['x'] - px, c['z'] - pz) <= PERSON_RADIUS
     result.frames = 1
-    result.people = 5
-    ahead = [c for c in clusters if c['score'] >= FOUND and 1.0 <= c['z'] <= 5.0]
-    result.found = min(5, len(ahead))
+    result.people = len(FIVE_PEOPLE)
+    result.found = sum(any(c['score'] >= FOUND and near(c, px, pz) for c in clusters) for px, pz in FIVE_PEOPLE)
+    for c in clusters:
+        person = any(near(c, px, pz) for px, pz in FIVE_PEOPLE)
+        result.scores.append((c['score'], person, c['likeness']))
+        if c['score'] >= FOUND and not person and c['range'] <= range_limit:
+            result.false_positives += 1
     result.tracked_frames = 1
-    result.tracked_hits = int(any(c['tracked'] == 1 and 1.0 <= c['z'] <= 5.0 for c in clusters))
-    result.note = 'unlabelled: clusters >= 0.5 ahead'
+    result.tracked_hits = int(any(c['tracked'] == 1 and any(near(c, px, pz) for px, pz in FIVE_PEOPLE)
+                                  for c in clusters))
+    result.note = 'labelled here from the image; pairs merged'
     return result
 
 
@@ -336,8 +352,8 @@ def print_report(results, fov, range_limit):
                                                                              max(far_frames, 1),
                                                                              total.far_false_positives, far_frames)))
     print()
-    print('Reliability table (every cluster whose truth is known: labelled LiDAR frames, the desk clouds,')
-    print('the TUE front person):')
+    print('Reliability table (every cluster whose truth is known: labelled LiDAR frames, the five people and')
+    print('the desk clouds, the TUE front person):')
     print()
     print('| score | clusters | people | fraction people |')
     print('|---|---|---|---|')
