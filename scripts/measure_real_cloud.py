@@ -253,9 +253,9 @@ PERSON_RADIUS = 0.5  # m: a cluster whose centroid is this close to a labelled p
 def pcl_five_people(path, tool, fov, range_limit, extra):
     """pcl_five_people/five_people.pcd: an organized Kinect cloud (optical frame) of five people walking
     away down a corridor 1.8-2.9 m away, two pairs of them shoulder to shoulder; labelled here
-    (FIVE_PEOPLE): a person is found when a cluster scoring >= 0.5 has its centroid within
-    PERSON_RADIUS (one cluster may hold a pair), any other cluster scoring >= 0.5 is a false
-    positive, the tracked cluster must be a person."""
+    (FIVE_PEOPLE): a person is found when a cluster scoring >= 0.5 of its own has its centroid
+    within PERSON_RADIUS (one cluster is one person: a merged pair finds one of the two), any
+    cluster scoring >= 0.5 near nobody is a false positive, the tracked cluster must be a person."""
     pcd = os.path.join(path, 'five_people.pcd')
     if not os.path.exists(pcd):
         return None
@@ -266,7 +266,14 @@ def pcl_five_people(path, tool, fov, range_limit, extra):
     near = lambda c, px, pz: math.hypot(c['x'] - px, c['z'] - pz) <= PERSON_RADIUS
     result.frames = 1
     result.people = len(FIVE_PEOPLE)
-    result.found = sum(any(c['score'] >= FOUND and near(c, px, pz) for c in clusters) for px, pz in FIVE_PEOPLE)
+    pairs = sorted((math.hypot(c['x'] - px, c['z'] - pz), i, k) for i, c in enumerate(clusters)
+                   for k, (px, pz) in enumerate(FIVE_PEOPLE) if c['score'] >= FOUND and near(c, px, pz))
+    used_clusters, found = set(), set()
+    for _, i, k in pairs:
+        if i not in used_clusters and k not in found:
+            used_clusters.add(i)
+            found.add(k)
+    result.found = len(found)
     for c in clusters:
         person = any(near(c, px, pz) for px, pz in FIVE_PEOPLE)
         result.scores.append((c['score'], person, c['likeness']))
@@ -275,7 +282,7 @@ def pcl_five_people(path, tool, fov, range_limit, extra):
     result.tracked_frames = 1
     result.tracked_hits = int(any(c['tracked'] == 1 and any(near(c, px, pz) for px, pz in FIVE_PEOPLE)
                                   for c in clusters))
-    result.note = 'labelled here from the image; pairs merged'
+    result.note = 'labelled here from the image'
     return result
 
 

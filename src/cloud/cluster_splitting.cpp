@@ -11,6 +11,9 @@ namespace reliability_fusion
 namespace
 {
 constexpr float kProfileBin = 0.1f;  // m along the principal axis
+constexpr float kHeadReach = 0.2f;   // m: a head is the highest point within this on either side
+constexpr int kMaxSplitDepth = 3;    // parts still wider than split_extent are split again, this deep
+constexpr float kMaxGroup = 2.2f;    // m: wider is not a group of people (a hedge, a wall): not split
 
 // The cluster's points on the ground plane, their principal axis and their span along it.
 struct AxisProjection
@@ -87,10 +90,13 @@ std::vector<ClusterIndices> assignToPeaks(const AxisProjection& a, const Cluster
 }
 }  // namespace
 
-std::vector<int> headPeaks(const std::vector<float>& top, float bin, const CloudScorerParameters& p)
+std::vector<int> headPeaks(const std::vector<float>& top, float bin, const CloudScorerParameters& p, float head_reach)
 {
   const int bins = static_cast<int>(top.size());
-  const int reach = static_cast<int>(std::round(p.split_peak_distance / bin));
+  // a head is the highest point within `within` on either side (split_peak_distance; in the parts
+  // of a group, a head's width); the next head must be split_peak_distance away with a dip between
+  const float within = head_reach > 0.0f ? std::min(head_reach, p.split_peak_distance) : p.split_peak_distance;
+  const int reach = std::max(1, static_cast<int>(std::round(within / bin)));
   std::vector<int> peaks;
   for (int b = 0; b < bins; ++b)
   {
@@ -123,6 +129,27 @@ std::vector<int> headPeaks(const std::vector<float>& top, float bin, const Cloud
   return peaks;
 }
 
+namespace
+{
+void splitCluster(ClusterIndices idx, const OffGroundPoints& objects, const GroundFrame& ground,
+                  const CloudScorerParameters& p, int depth, std::vector<ClusterIndices>& out)
+{
+  const AxisProjection a = projectOnPrincipalAxis(idx, objects, ground);
+  std::vector<int> peaks;
+  if (depth < kMaxSplitDepth && a.hi - a.lo > p.split_extent && a.hi - a.lo <= kMaxGroup)
+    peaks = headPeaks(heightProfile(a, idx, objects), kProfileBin, p, depth > 0 ? kHeadReach : 0.0f);
+  if (peaks.size() < 2)
+  {
+    out.push_back(std::move(idx));
+    return;
+  }
+  // each part has its own principal axis: a pair left in one part is split along its own line
+  for (auto& part : assignToPeaks(a, idx, peaks))
+    if (static_cast<int>(part.size()) >= p.min_cluster_points)
+      splitCluster(std::move(part), objects, ground, p, depth + 1, out);
+}
+}  // namespace
+
 std::vector<ClusterIndices> splitAtHeadPeaks(std::vector<ClusterIndices> clusters, const OffGroundPoints& objects,
                                              const GroundFrame& ground, const CloudScorerParameters& p)
 {
@@ -130,23 +157,7 @@ std::vector<ClusterIndices> splitAtHeadPeaks(std::vector<ClusterIndices> cluster
     return clusters;
   std::vector<ClusterIndices> split;
   for (auto& idx : clusters)
-  {
-    const AxisProjection a = projectOnPrincipalAxis(idx, objects, ground);
-    if (a.hi - a.lo <= p.split_extent)
-    {
-      split.push_back(std::move(idx));
-      continue;
-    }
-    const std::vector<int> peaks = headPeaks(heightProfile(a, idx, objects), kProfileBin, p);
-    if (peaks.size() < 2)
-    {
-      split.push_back(std::move(idx));
-      continue;
-    }
-    for (auto& part : assignToPeaks(a, idx, peaks))
-      if (static_cast<int>(part.size()) >= p.min_cluster_points)
-        split.push_back(std::move(part));
-  }
+    splitCluster(std::move(idx), objects, ground, p, 0, split);
   return split;
 }
 

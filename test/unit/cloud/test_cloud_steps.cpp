@@ -2,6 +2,7 @@
 // calibration, file reading) on inputs the test makes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -131,6 +132,59 @@ TEST(Splitting, HeadPeaksNeedDistanceAndADip)
   EXPECT_EQ(headPeaks(flat, 0.1f, p).size(), 1u);
   // lower than top_min: no head at all
   EXPECT_TRUE(headPeaks(std::vector<float>(8, 0.8f), 0.1f, p).empty());
+}
+
+// Points of people standing side by side across the sensor's view (y), 2.5 m ahead, with a
+// little depth: a head 0.2 m wide at `head` and shoulders at 1.45 m out to 0.22 m from the centre.
+OffGroundPoints peopleSideBySide(const std::vector<float>& centres, float head = 1.75f)
+{
+  OffGroundPoints o;
+  for (float c : centres)
+    for (float dy = -0.22f; dy <= 0.2201f; dy += 0.02f)
+    {
+      const float top = std::fabs(dy) <= 0.1f ? head : 1.45f;
+      for (float h = 0.1f; h <= top + 1e-4f; h += 0.05f)
+        for (float dx : { 0.0f, 0.1f })
+        {
+          o.points.emplace_back(2.5f + dx + 0.02f * dy, c + dy, h - 1.7f);
+          o.heights.push_back(h);
+        }
+    }
+  return o;
+}
+
+std::vector<ClusterIndices> splitAll(const OffGroundPoints& o)
+{
+  ClusterIndices all(o.points.size());
+  for (std::size_t i = 0; i < all.size(); ++i)
+    all[i] = static_cast<int>(i);
+  return splitAtHeadPeaks({ all }, o, flatGround(), CloudScorerParameters());
+}
+
+TEST(Splitting, AGroupIsSplitHeadByHeadAndASinglePersonIsNot)
+{
+  // four people shoulder to shoulder (0.45 m apart, 1.8 m across): the group splits at two heads
+  // 0.9 m apart, each half again at its own heads, four parts of one person each
+  const auto four = splitAll(peopleSideBySide({ -0.675f, -0.225f, 0.225f, 0.675f }));
+  ASSERT_EQ(four.size(), 4u);
+  const OffGroundPoints o = peopleSideBySide({ -0.675f, -0.225f, 0.225f, 0.675f });
+  std::vector<float> centres;
+  for (const auto& part : four)
+  {
+    float y = 0.0f;
+    for (int i : part)
+      y += o.points[static_cast<std::size_t>(i)].y();
+    centres.push_back(y / static_cast<float>(part.size()));
+  }
+  std::sort(centres.begin(), centres.end());
+  for (std::size_t k = 0; k < 4; ++k)
+    EXPECT_NEAR(centres[k], -0.675f + 0.45f * static_cast<float>(k), 0.1f) << "each part is one person (0.44 m wide)";
+  // two people alone, as close, heads clear of the shoulders: two parts
+  EXPECT_EQ(splitAll(peopleSideBySide({ -0.225f, 0.225f })).size(), 2u);
+  // one person, narrower than split_extent: never split
+  EXPECT_EQ(splitAll(peopleSideBySide({ 0.0f })).size(), 1u);
+  // a group wider than a group (a hedge with bumps 2.7 m across): left whole
+  EXPECT_EQ(splitAll(peopleSideBySide({ -1.125f, -0.675f, -0.225f, 0.225f, 0.675f, 1.125f })).size(), 1u);
 }
 
 TEST(PersonFeatures, BandExtentAndCalibration)
