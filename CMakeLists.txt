@@ -129,6 +129,7 @@ add_library(reliability_fusion_laser
   src/laser/leg_model.cpp
   src/laser/leg_pairing.cpp
   src/laser/scan_matcher.cpp
+  src/laser/background_map.cpp
   src/laser/person_tracker.cpp
   src/laser/laser_scorer.cpp
   src/laser/synthetic_scan.cpp)

@@ -39,7 +39,7 @@ foreach(t test_cloud_scorer test_cloud_steps test_cloud_tracker test_synthetic_s
 endforeach()
 
 foreach(t test_planar_scan test_scan_segmentation test_segment_features test_leg_model test_leg_pairing
-          test_scan_matcher test_person_tracker test_laser_scorer test_synthetic_scan)
+          test_scan_matcher test_background_map test_person_tracker test_laser_scorer test_synthetic_scan)
   catkin_add_gtest(laser_${t} test/unit/laser/${t}.cpp)
   target_link_libraries(laser_${t} reliability_fusion_laser gtest_main)
   target_compile_options(laser_${t} PRIVATE ${RF_WARNINGS})

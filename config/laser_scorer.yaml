@@ -38,6 +38,8 @@ shape_smoothing: 0.3       # weight of the newest candidate score in the track's
 motion_window: 1.0         # s: a track's motion evidence compares its legs now with its legs ...
 motion_lag: 0.5            # ... at least this many s ago
 ego_motion: true           # the laser's own motion from scan matching (false: a laser that stands still)
+background_time: 5.0       # s: a floor cell holding returns this long reads 0.63 on the background ...
+background_cell: 0.1       # m: ... of cells this size (furniture holds its cells, a walker does not)
 icp_iterations: 12
 icp_max_distance: 0.5      # m: pairs of points in the first iteration ...
 icp_min_distance: 0.08     # ... shrinking to this in the last
@@ -47,9 +49,14 @@ icp_max_translation: 1.0   # m between two scans
 icp_max_rotation_deg: 30.0
 
 # ---- The person reported ---------------------------------------------------------------------
-start_score: 0.0           # least track score of the person; 0: the nearest confirmed track
+# The nearest likely person (a track scoring >= person_score whose legs are off the background);
+# without one, the most person-like track (score x (1 - background)).
+person_score: 0.3          # a likely person's least track score ...
+background_level: 0.5      # ... and most background under its legs
+start_score: 0.0           # least track score of the person at all; 0: any confirmed track
 switch_scans: 3            # scans a better track must be seen before the person moves to it
-switch_margin: 0.2         # better: a score this much higher (or the person was not seen)
+switch_margin: 0.2         # better: a likely person over another track, or a score (evidence)
+                           # this much higher; a new track where the unseen person would be: at once
 fov_min_deg: -180.0        # the field the person must be in: azimuth from x ...
 fov_max_deg: 180.0
 fov_range: 10.0            # ... and range, m

@@ -33,7 +33,7 @@ set(RF_ROS_LIBS roscpp rosconsole roscpp_serialization rostime cpp_common xmlrpc
 add_library(rf_fuzz_laser STATIC
   ${ROOT}/src/laser/planar_scan.cpp ${ROOT}/src/laser/scan_segmentation.cpp ${ROOT}/src/laser/segment_features.cpp
   ${ROOT}/src/laser/leg_model.cpp ${ROOT}/src/laser/leg_pairing.cpp ${ROOT}/src/laser/scan_matcher.cpp
-  ${ROOT}/src/laser/person_tracker.cpp ${ROOT}/src/laser/laser_scorer.cpp
+  ${ROOT}/src/laser/background_map.cpp ${ROOT}/src/laser/person_tracker.cpp ${ROOT}/src/laser/laser_scorer.cpp
   ${ROOT}/src/ros/laser_scorer_ros.cpp ${ROOT}/src/ros/scorer_ros_common.cpp ${ROOT}/src/ros/parameters.cpp)
 target_include_directories(rf_fuzz_laser SYSTEM PUBLIC ${RF_ROS_INCLUDES})
 add_dependencies(rf_fuzz_laser rf_fuzz_messages)

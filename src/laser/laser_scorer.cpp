@@ -61,16 +61,16 @@ LaserScore LaserScorer::process(const PlanarScan& scan)
   }
   r.people = parameters_.pairing.method == "grid" ? pairLegs(legs, parameters_.model, parameters_.pairing)
                                                  : pairLegsNaive(legs, parameters_.model, parameters_.pairing);
+  std::vector<Eigen::Vector2f> points;
+  points.reserve(static_cast<std::size_t>(r.segmented_points));
+  for (const auto& s : r.segments)
+    points.insert(points.end(), s.points.begin(), s.points.end());
   if (parameters_.ego_motion)
   {
-    std::vector<Eigen::Vector2f> points;
-    points.reserve(static_cast<std::size_t>(r.segmented_points));
-    for (const auto& s : r.segments)
-      points.insert(points.end(), s.points.begin(), s.points.end());
     r.ego_motion = matcher_->match(points, last_motion_);
     last_motion_ = r.ego_motion.current_to_previous;  // the identity when invalid
   }
-  const TrackUpdate u = tracker_->update(r.people, scan.stamp, r.ego_motion.current_to_previous);
+  const TrackUpdate u = tracker_->update(r.people, scan.stamp, r.ego_motion.current_to_previous, &points);
   r.detected = u.detected;
   r.score = u.detected ? u.score : 0.0f;
   r.track_id = u.id;

@@ -21,6 +21,9 @@ void PersonTrackerParameters::validate() const
     if (!(v > 0.0f && v <= 1.0f))
       throw std::invalid_argument(parameterError(name, v, "in (0, 1]"));
   };
+  background.validate();
+  unit("background_level", background_level);
+  unit("person_score", person_score);
   unit("track_score", track_score);
   unit("match_score", match_score);
   unit("start_score", start_score);
@@ -64,7 +67,8 @@ bool PersonTrackerParameters::inField(const Eigen::Vector2f& p) const
   return azimuth >= fov_min_deg && azimuth <= fov_max_deg && p.norm() <= fov_range;
 }
 
-PersonTracker::PersonTracker(const PersonTrackerParameters& parameters) : p_(parameters)
+PersonTracker::PersonTracker(const PersonTrackerParameters& parameters)
+  : p_(parameters), background_(parameters.background)
 {
   p_.validate();
 }
@@ -72,6 +76,7 @@ PersonTracker::PersonTracker(const PersonTrackerParameters& parameters) : p_(par
 void PersonTracker::reset()
 {
   tracks_.clear();
+  background_.reset();
   person_ = challenger_ = 0;
   challenger_scans_ = 0;
   pose_ = Eigen::Isometry2f::Identity();
@@ -129,6 +134,8 @@ void PersonTracker::remember(Track& t, const PersonCandidate& c, double stamp)
     }
   t.moved = old ? std::min(2.0f, moved) : 0.0f;
   t.history.push_back({ stamp, pose_ * c.foot_a, pose_ * c.foot_b });
+  const float under = 0.5f * (background_.level(t.history.back().a, stamp) + background_.level(t.history.back().b, stamp));
+  t.background = t.hits <= 1 ? under : p_.shape_smoothing * under + (1.0f - p_.shape_smoothing) * t.background;
 }
 
 void PersonTracker::scoreTrack(Track& t, double stamp)
@@ -197,6 +204,18 @@ void PersonTracker::associate(const std::vector<PersonCandidate>& c, double stam
     scoreTrack(t, stamp);
 }
 
+// Likely people (score >= person_score, off the background) come first, the nearest of them;
+// without one, the most person-like track (score x (1 - background)).
+int PersonTracker::rank(const Track& t) const
+{
+  return t.score >= p_.person_score && t.background < p_.background_level ? 0 : 1;
+}
+
+float PersonTracker::evidence(const Track& t) const
+{
+  return t.score * (1.0f - t.background);
+}
+
 void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
 {
   auto eligible = [&](const Track& t) {
@@ -205,20 +224,32 @@ void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
   Track* person = find(person_);
   if (person && !p_.inField(inScan(predicted(*person, stamp))))
     person = nullptr;  // it left the field
-  // the nearest eligible track, other than the person, that would be a better person
+  // the best eligible track, other than the person, that would be a better person: a likely person
+  // over any other; between likely people, a clearly higher score; between the others, clearly
+  // more evidence; anything while the person is unseen
+  auto better = [&](const Track& t) {
+    if (!person || person->candidate < 0 || rank(t) < rank(*person))
+      return true;
+    if (rank(t) > rank(*person))
+      return false;
+    return rank(t) == 0 ? t.score >= person->score + p_.switch_margin
+                        : evidence(t) >= evidence(*person) + p_.switch_margin;
+  };
   Track* best = nullptr;
-  float nearest = std::numeric_limits<float>::infinity();
   for (auto& t : tracks_)
   {
-    if (&t == person || !eligible(t))
+    if (&t == person || !eligible(t) || !better(t))
       continue;
-    const bool better = !person || person->candidate < 0 || t.score >= person->score + p_.switch_margin;
-    const float range = inScan(predicted(t, stamp)).norm();
-    if (better && range < nearest)
+    if (!best || rank(t) < rank(*best))
     {
-      nearest = range;
       best = &t;
+      continue;
     }
+    if (rank(t) > rank(*best))
+      continue;
+    const bool nearer = inScan(predicted(t, stamp)).norm() < inScan(predicted(*best, stamp)).norm();
+    if (rank(t) == 0 ? nearer : evidence(t) > evidence(*best))
+      best = &t;
   }
   if (!person)
   {
@@ -229,7 +260,11 @@ void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
   {
     challenger_scans_ = best->id == challenger_ ? challenger_scans_ + 1 : 1;
     challenger_ = best->id;
-    if (challenger_scans_ >= p_.switch_scans)
+    // the person unseen and the challenger where the person would be (a new track on the same
+    // person): it takes over at once
+    const bool taken_over = person->candidate < 0 &&
+                            (predicted(*best, stamp) - predicted(*person, stamp)).norm() <= p_.gate + p_.gate_growth * static_cast<float>(stamp - person->seen) + p_.gate;
+    if (challenger_scans_ >= p_.switch_scans || taken_over)
     {
       person = best;
       u.switched = true;
@@ -253,7 +288,8 @@ void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
 }
 
 TrackUpdate PersonTracker::update(const std::vector<PersonCandidate>& c, double stamp,
-                                  const Eigen::Isometry2f& current_to_previous)
+                                  const Eigen::Isometry2f& current_to_previous,
+                                  const std::vector<Eigen::Vector2f>* returns)
 {
   TrackUpdate u;
   if (has_stamp_ && stamp < last_stamp_)
@@ -271,6 +307,14 @@ TrackUpdate PersonTracker::update(const std::vector<PersonCandidate>& c, double 
   choosePerson(u, stamp);
   if (u.detected)
     u.position = c[static_cast<std::size_t>(u.candidate)].position;
+  if (returns)
+  {
+    std::vector<Eigen::Vector2f> odometry;
+    odometry.reserve(returns->size());
+    for (const Eigen::Vector2f& q : *returns)
+      odometry.push_back(pose_ * q);
+    background_.add(odometry, stamp);
+  }
   for (const auto& t : tracks_)
   {
     TrackState s;
@@ -282,6 +326,7 @@ TrackUpdate PersonTracker::update(const std::vector<PersonCandidate>& c, double 
     s.shape_logit = t.shape_logit;
     s.moved = t.moved;
     s.jitter = t.jitter;
+    s.background = t.background;
     s.score = t.score;
     u.tracks.push_back(s);
   }

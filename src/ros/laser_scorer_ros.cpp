@@ -72,6 +72,10 @@ LaserScorerParameters readLaserScorerParameters(const ros::NodeHandle& pnh)
   readParameter(pnh, "shape_smoothing", t.shape_smoothing, "a number");
   readParameter(pnh, "motion_window", t.motion_window, "a number");
   readParameter(pnh, "motion_lag", t.motion_lag, "a number");
+  readParameter(pnh, "background_time", t.background.time_constant, "a number");
+  readParameter(pnh, "background_cell", t.background.cell, "a number");
+  readParameter(pnh, "background_level", t.background_level, "a number");
+  readParameter(pnh, "person_score", t.person_score, "a number");
   readParameter(pnh, "start_score", t.start_score, "a number");
   readParameter(pnh, "switch_scans", t.switch_scans, "an integer");
   readParameter(pnh, "switch_margin", t.switch_margin, "a number");

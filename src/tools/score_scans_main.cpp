@@ -43,6 +43,8 @@ void usage()
          "  --fov-min DEG --fov-max DEG (-180 180)  --fov-range M (10)   the field a track starts in\n"
          "  --start-score S (0)  --track-score S (0.2)  --match-score S (0.1)  --gate M (0.3)  --lost-time S (1)\n"
          "  --confirm-scans N (3)  --switch-scans N (3)  --switch-margin S (0.2)\n"
+         "  --person-score S (0.3)  --background-level B (0.5)   a likely person: score >= S, off the background\n"
+         "  --background-time S (5)  --background-cell M (0.1)   the background map of the floor's cells\n"
          "  --ego-motion 0|1 (1)     the laser's own motion from scan matching (0: the laser stands still)\n"
          "  --segments FILE          also write every segment's features (scan,stamp,segment,...)\n"
          "  --people FILE            also write every person candidate (scan,stamp,x,y,leg_a,leg_b,...)\n"
@@ -80,7 +82,9 @@ void setOption(Options& o, const std::string& a, const std::string& v)
     { "--gate", &p.tracker.gate },                  { "--lost-time", &p.tracker.lost_time },
     { "--gate-growth", &p.tracker.gate_growth },    { "--velocity-smoothing", &p.tracker.velocity_smoothing },
     { "--motion-window", &p.tracker.motion_window }, { "--motion-lag", &p.tracker.motion_lag },
-    { "--switch-margin", &p.tracker.switch_margin } };
+    { "--switch-margin", &p.tracker.switch_margin }, { "--background-level", &p.tracker.background_level },
+    { "--person-score", &p.tracker.person_score },
+    { "--background-time", &p.tracker.background.time_constant }, { "--background-cell", &p.tracker.background.cell } };
   const std::map<std::string, int*> ints = { { "--max-gap-beams", &p.segmentation.max_gap_beams },
                                                     { "--confirm-scans", &p.tracker.confirm_scans },
                                                     { "--switch-scans", &p.tracker.switch_scans } };
@@ -186,8 +190,9 @@ void writeDetails(FILE* segments, FILE* people, FILE* tracks, FILE* motion, std:
   for (std::size_t i = 0; tracks && i < r.tracks.size(); ++i)
   {
     const TrackState& t = r.tracks[i];
-    std::fprintf(tracks, "%zu,%.9f,%u,%.4f,%.4f,%d,%d,%.4f,%.4f,%.4f,%.6f,%d,%d\n", k, stamp, t.id, t.position.x(),
-                 t.position.y(), t.hits, t.candidate, t.shape_logit, t.moved, t.jitter, t.score,
+    std::fprintf(tracks, "%zu,%.9f,%u,%.4f,%.4f,%d,%d,%.4f,%.4f,%.4f,%.4f,%.6f,%d,%d\n", k, stamp, t.id,
+                 t.position.x(), t.position.y(), t.hits, t.candidate, t.shape_logit, t.moved, t.jitter, t.background,
+                 t.score,
                  t.id == r.track_id ? 1 : 0, r.ego_motion.valid ? 1 : 0);
   }
   for (std::size_t i = 0; segments && i < r.segments.size(); ++i)
@@ -229,7 +234,7 @@ int run(const Options& o)
                                                       "occlusion_max,spread,leg_probability,leg_logit") +
                                               terms());
   FILE* people = openOutput(o.people, "scan,stamp,x,y,leg_a,leg_b,separation,score,selected,tracked");
-  FILE* tracks = openOutput(o.tracks, "scan,stamp,id,x,y,hits,candidate,shape_logit,moved,jitter,score,person,ego_motion");
+  FILE* tracks = openOutput(o.tracks, "scan,stamp,id,x,y,hits,candidate,shape_logit,moved,jitter,background,score,person,ego_motion");
   FILE* motion = openOutput(o.motion, "scan,stamp,valid,x,y,angle_deg,pairs,rms");
   std::printf("stamp,detected,score,x,y,z\n");
   std::size_t k = 0, scored = 0, skipped = 0, detected = 0;

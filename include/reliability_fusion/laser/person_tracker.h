@@ -2,10 +2,13 @@
 // constant-velocity prediction, greedy nearest-neighbour association) in an odometry frame that
 // the scan matcher's estimate of the laser's own motion keeps fixed, so that furniture stays
 // still while the robot drives and a walking person moves. A track's person score combines its
-// smoothed candidate score with the distance it moved (the leg model's track weights). The
-// person reported is the nearest confirmed track in the field of view scoring at least
-// start_score; it is kept while it lives and stays in the field, and given up for a clearly
-// better track seen for switch_scans scans. Positions in and out are in the scan's frame. ROS-free.
+// smoothed candidate score with the distance it moved (the leg model's track weights); a
+// background map of the same frame says how long the cells under its legs have held returns.
+// The person reported is the nearest likely person in the field of view (score >= person_score,
+// off the background), else the most person-like confirmed track; it is kept while it lives and
+// stays in the field, and given up for a clearly better track seen for switch_scans scans (at
+// once for a new track where the unseen person would be). Positions in and out are in the scan's
+// frame. ROS-free.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +18,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "reliability_fusion/laser/background_map.h"
 #include "reliability_fusion/laser/leg_pairing.h"
 
 namespace reliability_fusion
@@ -38,10 +42,16 @@ struct PersonTrackerParameters
   /// whose legs pair up differently as the robot passes does not move; walking legs do.
   float motion_window = 1.0f;
   float motion_lag = 0.5f;
+  /// The background: how long the cells under a track's legs have held returns (BackgroundMap),
+  /// smoothed like the shape. The person is sought first among the tracks off the background
+  /// (below background_level): a walker among furniture, not the table leg nearer to the laser.
+  BackgroundParameters background;
+  float background_level = 0.5f;
+  float person_score = 0.3f;    ///< a likely person: a track score at least this, off the background
   // the person
-  /// Least track score of the person reported. 0: the nearest confirmed track, however low its
+  /// Least track score of the person reported at all. 0: any confirmed track, however low its
   /// score (a standing person and a table leg look alike: the score tells them apart as far as
-  /// the laser can, the switching prefers a clearly better track).
+  /// the laser can, the ranking and the switching prefer a clearly better track).
   float start_score = 0.0f;
   int switch_scans = 3;         ///< scans a better track must be seen before the person moves to it
   float switch_margin = 0.2f;   ///< better: a score this much higher (or the person was not seen)
@@ -65,6 +75,7 @@ struct TrackState
   float shape_logit = 0.0f;     ///< smoothed candidate logit
   float moved = 0.0f;           ///< m: the motion evidence (motion_window, motion_lag)
   float jitter = 0.0f;          ///< m: smoothed distance between the prediction and the candidate
+  float background = 0.0f;      ///< smoothed background level under its legs, [0, 1)
   float score = 0.0f;           ///< person score
 };
 
@@ -88,9 +99,11 @@ public:
   explicit PersonTracker(const PersonTrackerParameters& parameters);
 
   /// One scan's candidates (only the `selected` ones are tracked) at `stamp` seconds;
-  /// `current_to_previous`: the laser's motion since the previous scan (ScanMatcher).
+  /// `current_to_previous`: the laser's motion since the previous scan (ScanMatcher); `returns`:
+  /// the scan's points (scan frame), for the background (none: no background is learnt).
   TrackUpdate update(const std::vector<PersonCandidate>& candidates, double stamp,
-                     const Eigen::Isometry2f& current_to_previous = Eigen::Isometry2f::Identity());
+                     const Eigen::Isometry2f& current_to_previous = Eigen::Isometry2f::Identity(),
+                     const std::vector<Eigen::Vector2f>* returns = nullptr);
   void reset();
   const PersonTrackerParameters& parameters() const { return p_; }
 
@@ -101,7 +114,7 @@ private:
     Eigen::Vector2f position = Eigen::Vector2f::Zero(), velocity = Eigen::Vector2f::Zero();  // odometry frame
     double seen = 0.0;
     int hits = 0, candidate = -1;
-    float shape_logit = 0.0f, moved = 0.0f, score = 0.0f, jitter = 0.0f;
+    float shape_logit = 0.0f, moved = 0.0f, score = 0.0f, jitter = 0.0f, background = 0.0f;
     struct Seen
     {
       double stamp;
@@ -115,12 +128,15 @@ private:
   void remember(Track& t, const PersonCandidate& c, double stamp);
   void scoreTrack(Track& t, double stamp);
   void choosePerson(TrackUpdate& u, double stamp);
+  int rank(const Track& t) const;
+  float evidence(const Track& t) const;
   Eigen::Vector2f inScan(const Eigen::Vector2f& world) const { return pose_.inverse() * world; }
   Eigen::Vector2f predicted(const Track& t, double stamp) const;
   Track* find(std::uint32_t id);
 
   PersonTrackerParameters p_;
   std::vector<Track> tracks_;
+  BackgroundMap background_;
   std::uint32_t next_id_ = 1, person_ = 0, challenger_ = 0;
   int challenger_scans_ = 0;
   Eigen::Isometry2f pose_ = Eigen::Isometry2f::Identity();  // the laser in the odometry frame

@@ -1,10 +1,11 @@
 // The tracker on candidates the test places: confirmation, constant velocity through an
 // occlusion, the gate, giving up a wrong track for a better one, the field of view, the laser's
-// own motion, stamps that go backwards.
+// own motion, the background (furniture behind a walker), stamps that go backwards.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "reliability_fusion/laser/person_tracker.h"
 #include "reliability_fusion/laser/segment_features.h"
@@ -128,6 +129,54 @@ TEST(PersonTracker, ItGivesUpAWrongTrackForABetterOne)
   EXPECT_LE(switched_at, 16);
 }
 
+TEST(PersonTracker, AWalkerFartherAwayIsPreferredToFurnitureOnTheBackground)
+{
+  // a leg-like post 1.2 m away scoring 0.7 (the score is the candidate's here), and from 2 s on a
+  // person scoring 0.8 walking across 3 m away: with the scans' returns the post's cells are
+  // background and the walker is the person; without them, the nearer post stays the person
+  for (const bool with_returns : { true, false })
+  {
+    PersonTracker t{ PersonTrackerParameters() };
+    std::uint32_t post = 0;
+    TrackUpdate u;
+    for (int k = 0; k < 60; ++k)
+    {
+      std::vector<PersonCandidate> c = { person(1.2f, 0.3f, 0.7f) };
+      std::vector<Eigen::Vector2f> returns = { Eigen::Vector2f(1.2f, 0.3f) };
+      if (k >= 20)
+      {
+        const float y = -1.5f + 0.1f * static_cast<float>(k - 20);  // 1 m/s
+        c.push_back(person(3.0f, y, 0.8f));
+        returns.emplace_back(3.0f, y);
+      }
+      u = t.update(c, k * kDt, Eigen::Isometry2f::Identity(), with_returns ? &returns : nullptr);
+      if (k == 10)
+      {
+        ASSERT_TRUE(u.detected);
+        post = u.id;
+        ASSERT_EQ(u.tracks.size(), 1u);
+        if (with_returns)
+          EXPECT_GT(u.tracks[0].background, 0.9f) << "held since the laser started";
+        else
+          EXPECT_EQ(u.tracks[0].background, 0.0f);
+      }
+    }
+    ASSERT_TRUE(u.detected);
+    if (with_returns)
+    {
+      EXPECT_NE(u.id, post);
+      EXPECT_NEAR(u.position.x(), 3.0f, 1e-4f) << "the walker";
+      for (const auto& s : u.tracks)
+        if (s.id == u.id)
+          EXPECT_LT(s.background, 0.1f);
+    }
+    else
+    {
+      EXPECT_EQ(u.id, post) << "0.8 is not switch_margin (0.2) above 0.7";
+    }
+  }
+}
+
 TEST(PersonTracker, OnlyPeopleInTheFieldOfViewAreReported)
 {
   PersonTrackerParameters p = calibrated();
@@ -215,4 +264,24 @@ TEST(PersonTracker, BadParametersAreNamed)
   {
     EXPECT_NE(std::string(e.what()).find("track_weights"), std::string::npos);
   }
+  auto named = [](const PersonTrackerParameters& bad, const char* name) {
+    try
+    {
+      PersonTracker{ bad };
+      ADD_FAILURE() << name;
+    }
+    catch (const std::invalid_argument& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  };
+  p = PersonTrackerParameters();
+  p.person_score = 1.5f;
+  named(p, "person_score");
+  p = PersonTrackerParameters();
+  p.background_level = -0.1f;
+  named(p, "background_level");
+  p = PersonTrackerParameters();
+  p.background.time_constant = 0.0f;
+  named(p, "background_time");
 }
