@@ -204,11 +204,11 @@ void PersonTracker::associate(const std::vector<PersonCandidate>& c, double stam
     scoreTrack(t, stamp);
 }
 
-// Likely people (score >= person_score, off the background) come first, the nearest of them;
-// without one, the most person-like track (score x (1 - background)).
+// Likely people come first, the nearest of them; without one, the most person-like track
+// (score x (1 - background)).
 int PersonTracker::rank(const Track& t) const
 {
-  return t.score >= p_.person_score && t.background < p_.background_level ? 0 : 1;
+  return t.likely ? 0 : 1;
 }
 
 float PersonTracker::evidence(const Track& t) const
@@ -221,6 +221,10 @@ void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
   auto eligible = [&](const Track& t) {
     return t.hits >= p_.confirm_scans && t.score >= p_.start_score && p_.inField(inScan(predicted(t, stamp)));
   };
+  for (auto& t : tracks_)
+    if (t.candidate >= 0 && t.hits >= p_.confirm_scans && t.score >= p_.person_score &&
+        t.background < p_.background_level)
+      t.likely = true;
   Track* person = find(person_);
   if (person && !p_.inField(inScan(predicted(*person, stamp))))
     person = nullptr;  // it left the field

@@ -47,7 +47,9 @@ struct PersonTrackerParameters
   /// (below background_level): a walker among furniture, not the table leg nearer to the laser.
   BackgroundParameters background;
   float background_level = 0.5f;
-  float person_score = 0.3f;    ///< a likely person: a track score at least this, off the background
+  /// A likely person: a confirmed track seen scoring at least this with its legs off the
+  /// background; once one, one while the track lives (a walker who stops is still the person).
+  float person_score = 0.3f;
   // the person
   /// Least track score of the person reported at all. 0: any confirmed track, however low its
   /// score (a standing person and a table leg look alike: the score tells them apart as far as
@@ -115,6 +117,7 @@ private:
     double seen = 0.0;
     int hits = 0, candidate = -1;
     float shape_logit = 0.0f, moved = 0.0f, score = 0.0f, jitter = 0.0f, background = 0.0f;
+    bool likely = false;  // it has been a likely person: it stays one while it lives
     struct Seen
     {
       double stamp;

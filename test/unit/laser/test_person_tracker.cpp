@@ -177,6 +177,37 @@ TEST(PersonTracker, AWalkerFartherAwayIsPreferredToFurnitureOnTheBackground)
   }
 }
 
+TEST(PersonTracker, AWalkerWhoStopsStaysThePerson)
+{
+  // A walks 2 m across 2 m ahead, then stands still for 10 s (sinking into the background); B
+  // walks to and fro 4 m ahead from 3 s on. A has been a likely person: it stays one, and the
+  // nearer of the two
+  PersonTracker t{ PersonTrackerParameters() };
+  TrackUpdate u;
+  std::uint32_t a = 0;
+  for (int k = 0; k < 120; ++k)
+  {
+    const float ay = k < 20 ? -1.0f + 0.1f * static_cast<float>(k) : 1.0f;
+    std::vector<PersonCandidate> c = { person(2.0f, ay, 0.8f) };
+    std::vector<Eigen::Vector2f> returns = { Eigen::Vector2f(9.0f, 0.0f), Eigen::Vector2f(2.0f, ay) };
+    if (k >= 30)
+    {
+      const float by = 1.5f * std::sin(0.05f * static_cast<float>(k));
+      c.push_back(person(4.0f, by, 0.8f));
+      returns.emplace_back(4.0f, by);
+    }
+    u = t.update(c, k * kDt, Eigen::Isometry2f::Identity(), &returns);
+    if (k == 15)
+      a = u.id;
+  }
+  ASSERT_TRUE(u.detected);
+  EXPECT_EQ(u.id, a);
+  EXPECT_NEAR(u.position.y(), 1.0f, 1e-4f);
+  for (const auto& s : u.tracks)
+    if (s.id == a)
+      EXPECT_GT(s.background, 0.5f) << "it is on the background by now: being a likely person is what holds";
+}
+
 TEST(PersonTracker, OnlyPeopleInTheFieldOfViewAreReported)
 {
   PersonTrackerParameters p = calibrated();
