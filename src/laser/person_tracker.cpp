@@ -134,7 +134,8 @@ void PersonTracker::remember(Track& t, const PersonCandidate& c, double stamp)
     }
   t.moved = old ? std::min(2.0f, moved) : 0.0f;
   t.history.push_back({ stamp, pose_ * c.foot_a, pose_ * c.foot_b });
-  const float under = 0.5f * (background_.level(t.history.back().a, stamp) + background_.level(t.history.back().b, stamp));
+  const float under =
+      0.5f * (background_.level(t.history.back().a, stamp) + background_.level(t.history.back().b, stamp));
   t.background = t.hits <= 1 ? under : p_.shape_smoothing * under + (1.0f - p_.shape_smoothing) * t.background;
 }
 
@@ -264,10 +265,11 @@ void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
   {
     challenger_scans_ = best->id == challenger_ ? challenger_scans_ + 1 : 1;
     challenger_ = best->id;
-    // the person unseen and the challenger where the person would be (a new track on the same
-    // person): it takes over at once
-    const bool taken_over = person->candidate < 0 &&
-                            (predicted(*best, stamp) - predicted(*person, stamp)).norm() <= p_.gate + p_.gate_growth * static_cast<float>(stamp - person->seen) + p_.gate;
+    // the person unseen and the challenger where the person would be, within twice the gate
+    // grown while unseen (a new track on the same person): it takes over at once
+    const float reach = 2.0f * p_.gate + p_.gate_growth * static_cast<float>(stamp - person->seen);
+    const bool taken_over =
+        person->candidate < 0 && (predicted(*best, stamp) - predicted(*person, stamp)).norm() <= reach;
     if (challenger_scans_ >= p_.switch_scans || taken_over)
     {
       person = best;
