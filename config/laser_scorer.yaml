@@ -37,6 +37,7 @@ velocity_smoothing: 0.3    # weight of the newest velocity measurement, (0, 1]
 shape_smoothing: 0.3       # weight of the newest candidate score in the track's, (0, 1]
 motion_window: 1.0         # s: a track's motion evidence compares its legs now with its legs ...
 motion_lag: 0.5            # ... at least this many s ago
+motion_discount: 0.3       # minus this share of the laser's own travel and turn x range since then
 ego_motion: true           # the laser's own motion from scan matching (false: a laser that stands still)
 background_time: 5.0       # s: a floor cell holding returns this long reads 0.63 on the background ...
 background_cell: 0.1       # m: ... of cells this size (furniture holds its cells, a walker does not)

@@ -46,6 +46,8 @@ void PersonTrackerParameters::validate() const
     throw std::invalid_argument(parameterError("max_speed", max_speed, "in (0, 20] m/s"));
   if (!(motion_window > 0.0f && motion_window <= 10.0f))
     throw std::invalid_argument(parameterError("motion_window", motion_window, "in (0, 10] s"));
+  if (!(motion_discount >= 0.0f && motion_discount <= 1.0f))
+    throw std::invalid_argument(parameterError("motion_discount", motion_discount, "in [0, 1]"));
   if (!(motion_lag > 0.0f && motion_lag < motion_window))
     throw std::invalid_argument(parameterError("motion_lag", motion_lag, "in (0, motion_window) s"));
   if (!(fov_min_deg >= -180.0f && fov_max_deg <= 180.0f && fov_min_deg < fov_max_deg))
@@ -124,16 +126,23 @@ void PersonTracker::remember(Track& t, const PersonCandidate& c, double stamp)
   // comes into view beside one seen before does not make the furniture walk)
   float moved = std::numeric_limits<float>::infinity();
   bool old = false;
-  for (const Eigen::Vector2f& foot : { Eigen::Vector2f(pose_ * c.foot_a), Eigen::Vector2f(pose_ * c.foot_b) })
+  for (const Eigen::Vector2f& local : { c.foot_a, c.foot_b })
+  {
+    const Eigen::Vector2f foot = pose_ * local;
     for (const auto& h : t.history)
     {
       if (h.stamp > stamp - p_.motion_lag)
         break;
       old = true;
-      moved = std::min({ moved, (foot - h.a).norm(), (foot - h.b).norm() });
+      const Eigen::Isometry2f since = h.laser.inverse() * pose_;
+      const float unknown = p_.motion_discount * (std::fabs(Eigen::Rotation2Df(since.linear()).angle()) * local.norm() +
+                                                   since.translation().norm());
+      moved = std::min({ moved, std::max(0.0f, (foot - h.a).norm() - unknown),
+                         std::max(0.0f, (foot - h.b).norm() - unknown) });
     }
+  }
   t.moved = old ? std::min(2.0f, moved) : 0.0f;
-  t.history.push_back({ stamp, pose_ * c.foot_a, pose_ * c.foot_b });
+  t.history.push_back({ stamp, pose_ * c.foot_a, pose_ * c.foot_b, pose_ });
   const float under =
       0.5f * (background_.level(t.history.back().a, stamp) + background_.level(t.history.back().b, stamp));
   t.background = t.hits <= 1 ? under : p_.shape_smoothing * under + (1.0f - p_.shape_smoothing) * t.background;

@@ -72,6 +72,7 @@ LaserScorerParameters readLaserScorerParameters(const ros::NodeHandle& pnh)
   readParameter(pnh, "shape_smoothing", t.shape_smoothing, "a number");
   readParameter(pnh, "motion_window", t.motion_window, "a number");
   readParameter(pnh, "motion_lag", t.motion_lag, "a number");
+  readParameter(pnh, "motion_discount", t.motion_discount, "a number");
   readParameter(pnh, "background_time", t.background.time_constant, "a number");
   readParameter(pnh, "background_cell", t.background.cell, "a number");
   readParameter(pnh, "background_level", t.background_level, "a number");

@@ -42,6 +42,10 @@ struct PersonTrackerParameters
   /// whose legs pair up differently as the robot passes does not move; walking legs do.
   float motion_window = 1.0f;
   float motion_lag = 0.5f;
+  /// What the laser's own motion since then leaves unknown, taken off the motion evidence: this
+  /// share of the turn (radians) times the leg's range plus this share of the laser's travel (the
+  /// scan matching's error grows with both; a laser standing still loses nothing).
+  float motion_discount = 0.3f;
   /// The background: how long the cells under a track's legs have held returns (BackgroundMap),
   /// smoothed like the shape. The person is sought first among the tracks off the background
   /// (below background_level): a walker among furniture, not the table leg nearer to the laser.
@@ -122,6 +126,7 @@ private:
     {
       double stamp;
       Eigen::Vector2f a, b;  // its legs, odometry frame
+      Eigen::Isometry2f laser;  // the laser's pose then
     };
     std::deque<Seen> history;
   };

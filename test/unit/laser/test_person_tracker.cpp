@@ -264,6 +264,42 @@ TEST(PersonTracker, FurnitureSeenFromADrivingRobotStandsStill)
   EXPECT_NEAR(a.velocity.norm(), 0.0f, 0.05f);
 }
 
+TEST(PersonTracker, TheLasersOwnMotionIsDiscountedFromTheMotionEvidence)
+{
+  // The robot drives at 1 m/s and turns 20 degrees/s; the scan matching gets the turn right and
+  // the travel 5% short. A chair 3 m ahead then seems to creep 0.025-0.05 m in 0.5-1 s, which
+  // motion_discount (0.3 of the travel and of the turn times the range) takes off; a walker
+  // crossing 2 m ahead as fast as the robot keeps 0.2 of its 0.5 m in 0.5 s (the discount is
+  // 0.3 x (0.5 m + 0.17 rad x 2.5 m)).
+  const float turn = 20.0f * static_cast<float>(M_PI) / 180.0f * static_cast<float>(kDt);
+  const Eigen::Isometry2f step = Eigen::Translation2f(0.1f, 0.0f) * Eigen::Rotation2Df(turn);
+  const Eigen::Isometry2f estimate = Eigen::Translation2f(0.095f, 0.0f) * Eigen::Rotation2Df(turn);
+  auto run = [&](float discount) {
+    PersonTrackerParameters p = calibrated();
+    p.motion_discount = discount;
+    PersonTracker t(p);
+    Eigen::Isometry2f laser = Eigen::Isometry2f::Identity();
+    TrackUpdate u;
+    for (int k = 0; k < 15; ++k)
+    {
+      const Eigen::Vector2f chair = laser.inverse() * Eigen::Vector2f(3.0f, 0.5f);
+      const Eigen::Vector2f walker = laser.inverse() * Eigen::Vector2f(2.0f + 0.1f * static_cast<float>(k), -1.5f);
+      u = t.update({ person(chair.x(), chair.y(), 0.9f), person(walker.x(), walker.y(), 0.9f) }, k * kDt,
+                   k > 0 ? estimate : Eigen::Isometry2f::Identity());
+      laser = laser * step;
+    }
+    return u;
+  };
+  const TrackUpdate with = run(0.3f), without = run(0.0f);
+  ASSERT_EQ(with.tracks.size(), 2u);
+  ASSERT_EQ(without.tracks.size(), 2u);
+  // the tracks in the order they started: the chair, then the walker
+  EXPECT_GT(without.tracks[0].moved, 0.02f) << "the chair seems to creep";
+  EXPECT_EQ(with.tracks[0].moved, 0.0f);
+  EXPECT_NEAR(with.tracks[1].moved, 0.2f, 0.05f) << "the walker still walks";
+  EXPECT_LT(with.tracks[0].score, without.tracks[0].score);
+}
+
 TEST(PersonTracker, StampsGoingBackwardsResetIt)
 {
   PersonTracker t(calibrated());
