@@ -167,8 +167,12 @@ TEST(PersonTracker, AWalkerFartherAwayIsPreferredToFurnitureOnTheBackground)
       EXPECT_NE(u.id, post);
       EXPECT_NEAR(u.position.x(), 3.0f, 1e-4f) << "the walker";
       for (const auto& s : u.tracks)
+      {
         if (s.id == u.id)
+        {
           EXPECT_LT(s.background, 0.1f);
+        }
+      }
     }
     else
     {
@@ -204,8 +208,12 @@ TEST(PersonTracker, AWalkerWhoStopsStaysThePerson)
   EXPECT_EQ(u.id, a);
   EXPECT_NEAR(u.position.y(), 1.0f, 1e-4f);
   for (const auto& s : u.tracks)
+  {
     if (s.id == a)
+    {
       EXPECT_GT(s.background, 0.5f) << "it is on the background by now: being a likely person is what holds";
+    }
+  }
 }
 
 TEST(PersonTracker, OnlyPeopleInTheFieldOfViewAreReported)
