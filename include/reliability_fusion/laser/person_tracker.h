@@ -60,7 +60,10 @@ struct PersonTrackerParameters
   /// the laser can, the ranking and the switching prefer a clearly better track).
   float start_score = 0.0f;
   int switch_scans = 3;         ///< scans a better track must be seen before the person moves to it
-  float switch_margin = 0.2f;   ///< better: a score this much higher (or the person was not seen)
+  /// Better: a likely person over a track that is not one; else a score (between likely people)
+  /// or an evidence, score x (1 - background) (between the others), this much higher; any track
+  /// while the person is unseen.
+  float switch_margin = 0.2f;
   /// The field the person must be in: azimuth (x forward, degrees) and range (m).
   float fov_min_deg = -180.0f, fov_max_deg = 180.0f, fov_range = 10.0f;
   float score_floor = 0.01f;    ///< track scores stay in [score_floor, 1 - score_floor]
