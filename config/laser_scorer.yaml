@@ -50,14 +50,15 @@ icp_max_translation: 1.0   # m between two scans
 icp_max_rotation_deg: 30.0
 
 # ---- The person reported ---------------------------------------------------------------------
-# The nearest likely person (a track scoring >= person_score whose legs are off the background);
+# The nearest likely person (a track seen confirm_scans scans in a row, scoring >= person_score,
+# its legs off the background);
 # without one, the most person-like track (score x (1 - background)).
 person_score: 0.3          # a likely person's least track score ...
 background_level: 0.5      # ... and most background under its legs
 start_score: 0.0           # least track score of the person at all; 0: any confirmed track
 switch_scans: 3            # scans a better track must be seen before the person moves to it
-switch_margin: 0.2         # better: a likely person over another track, or a score (evidence)
-                           # this much higher; a new track where the unseen person would be: at once
-fov_min_deg: -180.0        # the field the person must be in: azimuth from x ...
-fov_max_deg: 180.0
+switch_margin: 0.2         # better: a score (evidence) this much higher; at once: a likely person
+                           # seen over another track, a new track where the unseen person would be
+fov_min_deg: -90.0         # the field the person must be in: azimuth from x (the forward half) ...
+fov_max_deg: 90.0
 fov_range: 10.0            # ... and range, m

@@ -8,7 +8,8 @@
 #     itself).
 # The annotations cover leg_tracker's extraction arc (+-15 degrees, 5 m): the headline figures
 # give the scorer that arc as its field of view (fov_min/max_deg, fov_range), as a robot's safety
-# field would; figures with the whole 270-degree scan as the field are printed beside them.
+# field would; figures with the default field (the forward half) and with the whole 270-degree
+# scan are printed beside them.
 import csv
 import math
 import os
@@ -20,6 +21,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import laser_eval as le  # noqa: E402
 
 ARC = ["--fov-min", str(-le.LABEL_FOV_DEG), "--fov-max", str(le.LABEL_FOV_DEG), "--fov-range", str(le.LABEL_RANGE)]
+WHOLE = ["--fov-min", "-180", "--fov-max", "180"]
 
 
 
@@ -33,7 +35,8 @@ with its defaults on every recording, and
     itself).
 The annotations cover leg_tracker's extraction arc (+-15 degrees, 5 m): the headline figures
 give the scorer that arc as its field of view (fov_min/max_deg, fov_range), as a robot's safety
-field would; figures with the whole 270-degree scan as the field are printed beside them.
+field would; figures with the default field (the forward half) and with the whole 270-degree
+scan are printed beside them.
 
 usage: /usr/bin/python3 scripts/laser_measure.py SCORE_SCANS DATA OUT
        (scripts/measure-laser calls it)"""
@@ -178,7 +181,8 @@ def main():
     plot(rows, person, bag, png)
     report += lines + ["  plot: %s" % png, ""]
     for title, extra, tag in (("field of view = the annotated arc (+-15 degrees, 5 m)", ARC, "arc"),
-                              ("field of view = the whole scan", [], "full")):
+                              ("field of view = the default (the forward half, +-90 degrees, 10 m)", [], "default"),
+                              ("field of view = the whole scan", WHOLE, "full")):
         report.append("Empty rooms, %s:" % title)
         report += negatives(tool, data, out, extra, tag)[0]
         report.append("Annotated people (tracked person within 0.5 m of an annotated person), %s:" % title)

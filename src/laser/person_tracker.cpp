@@ -112,6 +112,7 @@ void PersonTracker::correct(Track& t, const PersonCandidate& c, double stamp)
   t.position = z;
   t.seen = stamp;
   ++t.hits;
+  ++t.streak;
   const float logit = std::log(c.score / (1.0f - c.score));
   t.shape_logit = p_.shape_smoothing * logit + (1.0f - p_.shape_smoothing) * t.shape_logit;
   remember(t, c, stamp);
@@ -165,6 +166,8 @@ void PersonTracker::associate(const std::vector<PersonCandidate>& c, double stam
   std::vector<std::tuple<int, float, std::size_t, std::size_t>> pairs;
   for (std::size_t i = 0; i < tracks_.size(); ++i)
   {
+    if (tracks_[i].candidate < 0)
+      tracks_[i].streak = 0;  // unseen in the last scan
     tracks_[i].candidate = -1;
     const float gate = p_.gate + p_.gate_growth * static_cast<float>(stamp - tracks_[i].seen);
     const Eigen::Vector2f prediction = predicted(tracks_[i], stamp);
@@ -199,7 +202,7 @@ void PersonTracker::associate(const std::vector<PersonCandidate>& c, double stam
     t.id = next_id_++;
     t.position = pose_ * c[j].position;
     t.seen = stamp;
-    t.hits = 1;
+    t.hits = t.streak = 1;
     t.candidate = static_cast<int>(j);
     t.shape_logit = std::log(c[j].score / (1.0f - c[j].score));
     remember(t, c[j], stamp);
@@ -232,7 +235,7 @@ void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
     return t.hits >= p_.confirm_scans && t.score >= p_.start_score && p_.inField(inScan(predicted(t, stamp)));
   };
   for (auto& t : tracks_)
-    if (t.candidate >= 0 && t.hits >= p_.confirm_scans && t.score >= p_.person_score &&
+    if (t.candidate >= 0 && t.streak >= p_.confirm_scans && t.score >= p_.person_score &&
         t.background < p_.background_level)
       t.likely = true;
   Track* person = find(person_);
@@ -279,7 +282,9 @@ void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
     const float reach = 2.0f * p_.gate + p_.gate_growth * static_cast<float>(stamp - person->seen);
     const bool taken_over =
         person->candidate < 0 && (predicted(*best, stamp) - predicted(*person, stamp)).norm() <= reach;
-    if (challenger_scans_ >= p_.switch_scans || taken_over)
+    // a likely person, seen, over a track that is not one: at once (likely is sticky: no flapping)
+    const bool promoted = best->candidate >= 0 && rank(*best) < rank(*person);
+    if (challenger_scans_ >= p_.switch_scans || taken_over || promoted)
     {
       person = best;
       u.switched = true;

@@ -7,8 +7,8 @@
 // The person reported is the nearest likely person in the field of view (score >= person_score,
 // off the background), else the most person-like confirmed track; it is kept while it lives and
 // stays in the field, and given up for a clearly better track seen for switch_scans scans (at
-// once for a new track where the unseen person would be). Positions in and out are in the scan's
-// frame. ROS-free.
+// once for a new track where the unseen person would be, and for a likely person seen when the
+// person is not one). Positions in and out are in the scan's frame. ROS-free.
 #pragma once
 
 #include <cstdint>
@@ -51,8 +51,9 @@ struct PersonTrackerParameters
   /// (below background_level): a walker among furniture, not the table leg nearer to the laser.
   BackgroundParameters background;
   float background_level = 0.5f;
-  /// A likely person: a confirmed track seen scoring at least this with its legs off the
-  /// background; once one, one while the track lives (a walker who stops is still the person).
+  /// A likely person: a track seen in confirm_scans scans in a row, scoring at least this with its
+  /// legs off the background; once one, one while the track lives (a walker who stops is still
+  /// the person).
   float person_score = 0.3f;
   // the person
   /// Least track score of the person reported at all. 0: any confirmed track, however low its
@@ -60,12 +61,12 @@ struct PersonTrackerParameters
   /// the laser can, the ranking and the switching prefer a clearly better track).
   float start_score = 0.0f;
   int switch_scans = 3;         ///< scans a better track must be seen before the person moves to it
-  /// Better: a likely person over a track that is not one; else a score (between likely people)
-  /// or an evidence, score x (1 - background) (between the others), this much higher; any track
-  /// while the person is unseen.
+  /// Better: a score (between likely people) or an evidence, score x (1 - background) (between
+  /// the others), this much higher; any track while the person is unseen. A likely person seen
+  /// takes over at once from a track that is not one.
   float switch_margin = 0.2f;
   /// The field the person must be in: azimuth (x forward, degrees) and range (m).
-  float fov_min_deg = -180.0f, fov_max_deg = 180.0f, fov_range = 10.0f;
+  float fov_min_deg = -90.0f, fov_max_deg = 90.0f, fov_range = 10.0f;
   float score_floor = 0.01f;    ///< track scores stay in [score_floor, 1 - score_floor]
   std::vector<float> track_weights = { 0.0f, 1.0f, 0.0f, 0.0f };  ///< LegModel::track_weights
 
@@ -122,7 +123,7 @@ private:
     std::uint32_t id = 0;
     Eigen::Vector2f position = Eigen::Vector2f::Zero(), velocity = Eigen::Vector2f::Zero();  // odometry frame
     double seen = 0.0;
-    int hits = 0, candidate = -1;
+    int hits = 0, streak = 0, candidate = -1;  // streak: scans seen in a row, up to this one
     float shape_logit = 0.0f, moved = 0.0f, score = 0.0f, jitter = 0.0f, background = 0.0f;
     bool likely = false;  // it has been a likely person: it stays one while it lives
     struct Seen

@@ -129,6 +129,47 @@ TEST(PersonTracker, ItGivesUpAWrongTrackForABetterOne)
   EXPECT_LE(switched_at, 16);
 }
 
+TEST(PersonTracker, ALikelyPersonTakesOverAtOnceFromATrackThatIsNot)
+{
+  // the table leg of the test above is the person (still: not a likely person); the walker takes
+  // over in the scan its track first is a likely person (seen in confirm_scans scans in a row,
+  // scoring >= person_score), however many scans switch_scans asks a challenger to lead. Seen in
+  // scans 5 and 6, missed in 7 and 8 (a hop between two pieces of furniture looks like this), its
+  // track must first be seen three times in a row again
+  for (const bool missed : { false, true })
+  {
+    PersonTrackerParameters p = calibrated();
+    p.switch_scans = 50;
+    PersonTracker t(p);
+    int likely_at = -1;
+    int switched_at = -1;
+    int in_a_row = 0;
+    for (int k = 0; k < 30; ++k)
+    {
+      std::vector<PersonCandidate> c = { person(1.0f, 0.0f, 0.8f) };
+      const bool walker = k >= 5 && !(missed && (k == 7 || k == 8));
+      if (walker)
+        c.push_back(person(3.0f, -1.5f + 0.12f * static_cast<float>(k - 5), 0.9f));
+      in_a_row = walker ? in_a_row + 1 : 0;
+      const TrackUpdate u = t.update(c, k * kDt);
+      for (const auto& s : u.tracks)
+      {
+        if (likely_at < 0 && s.candidate == 1 && in_a_row >= p.confirm_scans && s.score >= p.person_score)
+          likely_at = k;
+      }
+      if (u.switched)
+      {
+        EXPECT_EQ(switched_at, -1) << "once";
+        switched_at = k;
+        EXPECT_EQ(u.candidate, 1);
+      }
+    }
+    ASSERT_GE(likely_at, missed ? 11 : 7) << "three scans in a row at the earliest";
+    EXPECT_LE(likely_at, 16);
+    EXPECT_EQ(switched_at, likely_at) << (missed ? "missed in two scans" : "seen in every scan");
+  }
+}
+
 TEST(PersonTracker, AWalkerFartherAwayIsPreferredToFurnitureOnTheBackground)
 {
   // a leg-like post 1.2 m away scoring 0.7 (the score is the candidate's here), and from 2 s on a
