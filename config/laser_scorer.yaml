@@ -62,3 +62,5 @@ switch_margin: 0.2         # better: a score (evidence) this much higher; at onc
 fov_min_deg: -90.0         # the field the person must be in: azimuth from x (the forward half) ...
 fov_max_deg: 90.0
 fov_range: 10.0            # ... and range, m
+hold_time: 0.25            # s: the person unseen this long (a leg hidden behind the other, a missed
+                           # scan) is still reported at its prediction, with its score; 0: seen only

@@ -19,6 +19,8 @@ void LaserScorerParameters::validate() const
   scan_matcher.validate();
   if (max_beams < 1 || max_beams > 10 * kMaxScanBeams)
     throw std::invalid_argument(parameterError("max_beams", std::to_string(max_beams), "an integer in [1, 1000000]"));
+  if (!(hold_time >= 0.0 && hold_time <= 10.0))
+    throw std::invalid_argument(parameterError("hold_time", hold_time, "in [0, 10] s"));
 }
 
 LaserScorer::LaserScorer(const LaserScorerParameters& parameters) : parameters_(parameters)
@@ -71,8 +73,9 @@ LaserScore LaserScorer::process(const PlanarScan& scan)
     last_motion_ = r.ego_motion.current_to_previous;  // the identity when invalid
   }
   const TrackUpdate u = tracker_->update(r.people, scan.stamp, r.ego_motion.current_to_previous, &points);
-  r.detected = u.detected;
-  r.score = u.detected ? u.score : 0.0f;
+  r.seen = u.detected;
+  r.detected = u.detected || (u.has_track && u.unseen <= parameters_.hold_time + 1e-6);
+  r.score = r.detected ? u.score : 0.0f;
   r.track_id = u.id;
   r.has_track = u.has_track;
   r.position = Eigen::Vector3f(u.position.x(), u.position.y(), 0.0f);

@@ -305,6 +305,7 @@ void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
   u.position = inScan(predicted(*person, stamp));
   u.velocity = pose_.linear().transpose() * person->velocity;
   u.score = person->score;
+  u.unseen = stamp - person->seen;
 }
 
 TrackUpdate PersonTracker::update(const std::vector<PersonCandidate>& c, double stamp,

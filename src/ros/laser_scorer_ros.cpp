@@ -84,6 +84,7 @@ LaserScorerParameters readLaserScorerParameters(const ros::NodeHandle& pnh)
   readParameter(pnh, "fov_max_deg", t.fov_max_deg, "a number");
   readParameter(pnh, "fov_range", t.fov_range, "a number");
   readParameter(pnh, "ego_motion", p.ego_motion, "true or false");
+  readParameter(pnh, "hold_time", p.hold_time, "a number");
   ScanMatcherParameters& m = p.scan_matcher;
   readParameter(pnh, "icp_iterations", m.iterations, "an integer");
   readParameter(pnh, "icp_max_distance", m.max_distance, "a number");

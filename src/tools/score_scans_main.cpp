@@ -47,6 +47,7 @@ void usage()
          "  --person-score S (0.3)  --background-level B (0.5)   a likely person: score >= S, off the background\n"
          "  --background-time S (5)  --background-cell M (0.1)   the background map of the floor's cells\n"
          "  --ego-motion 0|1 (1)     the laser's own motion from scan matching (0: the laser stands still)\n"
+         "  --hold-time S (0.25)     the person unseen for up to S is still reported, at its prediction\n"
          "  --segments FILE          also write every segment's features (scan,stamp,segment,...)\n"
          "  --people FILE            also write every person candidate (scan,stamp,x,y,leg_a,leg_b,...)\n"
          "  --tracks FILE            also write every track (scan,stamp,id,x,y,hits,candidate,...)\n"
@@ -96,6 +97,8 @@ void setOption(Options& o, const std::string& a, const std::string& v)
   else if (a == "--people") o.people = v;
   else if (a == "--tracks") o.tracks = v;
   else if (a == "--motion") o.motion = v;
+  else if (a == "--hold-time")
+    p.hold_time = number(a, v);
   else if (a == "--ego-motion")
   {
     if (v != "0" && v != "1")

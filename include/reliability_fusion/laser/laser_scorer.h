@@ -30,6 +30,10 @@ struct LaserScorerParameters
   bool ego_motion = true;
   LegModel model = defaultLegModel();
   std::size_t max_beams = kMaxScanBeams;  ///< larger scans are rejected as malformed
+  /// s: the person's track unseen for up to this long (a leg hidden behind the other, a scan
+  /// that missed the legs) is still reported, with its score, at its prediction; longer: not
+  /// detected. 0: only a person seen in the scan is reported.
+  double hold_time = 0.25;
 
   /// Throws std::invalid_argument naming the first bad parameter and its range.
   void validate() const;
@@ -37,7 +41,8 @@ struct LaserScorerParameters
 
 struct LaserScore
 {
-  bool detected = false;        ///< the tracked person was seen in this scan
+  bool detected = false;        ///< the tracked person is reported: seen, or unseen for at most hold_time
+  bool seen = false;            ///< the tracked person was seen in this scan
   float score = 0.0f;           ///< its calibrated person score (never exactly 0 or 1)
   std::uint32_t track_id = 0;
   bool has_track = false;       ///< a confirmed track (seen, or coasting on its prediction)

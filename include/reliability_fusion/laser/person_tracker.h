@@ -98,6 +98,7 @@ struct TrackUpdate
   Eigen::Vector2f position = Eigen::Vector2f::Zero();  ///< the person seen, else the prediction
   Eigen::Vector2f velocity = Eigen::Vector2f::Zero();
   float score = 0.0f;           ///< the person's track score
+  double unseen = 0.0;          ///< s since the person was last seen (0: seen in this scan)
   bool switched = false;        ///< the person moved to a better track in this scan
   bool time_jump = false;       ///< the stamp went backwards: the tracker was reset first
   std::vector<TrackState> tracks;

@@ -16,7 +16,7 @@ using namespace reliability_fusion;
 namespace
 {
 // A hallway with a chair, a table and a person walking towards the laser (7.5 Hz).
-PlanarScan hallway(int k, std::mt19937& rng, int beams = 720)
+PlanarScan hallway(int k, std::mt19937& rng, int beams = 720, bool person = true)
 {
   PlanarScene s;
   s.addWall({ -1, 3 }, { 8, 3 });
@@ -24,7 +24,8 @@ PlanarScan hallway(int k, std::mt19937& rng, int beams = 720)
   s.addChair(2.5f, -1.5f);
   s.addTable(5.0f, 1.8f);
   s.addChair(1.5f, 1.5f, 0.45f, 0.03f);  // thick chair legs
-  s.addPerson(4.0f - 0.1f * k, -0.3f, static_cast<float>(M_PI), k % 4 < 2 ? 0.3f : -0.3f);
+  if (person)
+    s.addPerson(4.0f - 0.1f * k, -0.3f, static_cast<float>(M_PI), k % 4 < 2 ? 0.3f : -0.3f);
   LaserModel laser;
   laser.beams = beams;
   return scanPlanarScene(s, laser, rng, 0.1333 * k);
@@ -92,6 +93,41 @@ TEST(LaserScorer, TheWalkingPersonIsTrackedNotTheFurniture)
       {
         EXPECT_LT(t.score, 0.5f) << "track " << t.id << " at " << t.position.transpose();
       }
+    }
+  }
+}
+
+TEST(LaserScorer, APersonMissedForAScanIsStillReportedAtThePrediction)
+{
+  // the walker's legs are missed in scans 14 (one scan, 0.13 s) and 17-18 (0.27 s): within
+  // hold_time (0.25 s) the person is reported, with its score, where the track predicts it;
+  // beyond it, and with hold_time 0, the person is not detected
+  for (const double hold : { 0.25, 0.0 })
+  {
+    LaserScorerParameters p;
+    p.hold_time = hold;
+    LaserScorer scorer(p);
+    std::mt19937 rng(1);
+    float last_score = 0.0f;
+    for (int k = 0; k < 20; ++k)
+    {
+      const bool missed = k == 14 || k == 17 || k == 18;
+      const LaserScore r = scorer.process(hallway(k, rng, 720, !missed));
+      if (k < 10)
+        continue;
+      ASSERT_TRUE(r.has_track) << k;
+      EXPECT_EQ(r.seen, !missed) << k;
+      if (!missed)
+      {
+        ASSERT_TRUE(r.detected) << k;
+        last_score = r.score;
+        continue;
+      }
+      const bool held = hold > 0.0 && k != 18;
+      EXPECT_EQ(r.detected, held) << k;
+      EXPECT_FLOAT_EQ(r.score, held ? last_score : 0.0f) << k << ": the track's score, unchanged while unseen";
+      EXPECT_NEAR(r.position.x(), 4.0f - 0.1f * k, 0.1f) << k << ": the prediction";
+      EXPECT_NEAR(r.position.y(), -0.3f, 0.1f);
     }
   }
 }
@@ -231,4 +267,19 @@ TEST(LaserScorer, BadParametersAreNamed)
   p = LaserScorerParameters();
   p.scan_matcher.iterations = 0;
   EXPECT_THROW(LaserScorer{ p }, std::invalid_argument);
+  for (const double hold : { -0.1, 11.0, static_cast<double>(NAN) })
+  {
+    p = LaserScorerParameters();
+    p.hold_time = hold;
+    try
+    {
+      LaserScorer{ p };
+      ADD_FAILURE() << "hold_time " << hold << " accepted";
+    }
+    catch (const std::invalid_argument& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("hold_time"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("[0, 10]"), std::string::npos) << e.what();
+    }
+  }
 }
