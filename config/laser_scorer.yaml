@@ -59,6 +59,8 @@ start_score: 0.0           # least track score of the person at all; 0: any conf
 switch_scans: 3            # scans a better track must be seen before the person moves to it
 switch_margin: 0.2         # better: a score (evidence) this much higher; at once: a likely person
                            # seen over another track, a new track where the unseen person would be
+switch_ratio: 2.0          # between tracks that are no likely person, also: this many times the
+                           # evidence plus switch_margin / 10, when less, [1, 1000]
 fov_min_deg: -90.0         # the field the person must be in: azimuth from x (the forward half) ...
 fov_max_deg: 90.0
 fov_range: 10.0            # ... and range, m

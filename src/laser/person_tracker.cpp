@@ -40,6 +40,8 @@ void PersonTrackerParameters::validate() const
     throw std::invalid_argument(parameterError("confirm_scans", std::to_string(confirm_scans), "an integer in [1, 100]"));
   if (max_tracks < 1 || max_tracks > 10000)
     throw std::invalid_argument(parameterError("max_tracks", std::to_string(max_tracks), "an integer in [1, 10000]"));
+  if (!(switch_ratio >= 1.0f && switch_ratio <= 1000.0f))
+    throw std::invalid_argument(parameterError("switch_ratio", switch_ratio, "in [1, 1000]"));
   if (switch_scans < 1 || switch_scans > 1000)
     throw std::invalid_argument(parameterError("switch_scans", std::to_string(switch_scans), "an integer in [1, 1000]"));
   if (!(max_speed > 0.0f && max_speed <= 20.0f))
@@ -250,7 +252,8 @@ void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
     if (rank(t) > rank(*person))
       return false;
     return rank(t) == 0 ? t.score >= person->score + p_.switch_margin
-                        : evidence(t) >= evidence(*person) + p_.switch_margin;
+                        : evidence(t) >= std::min(evidence(*person) + p_.switch_margin,
+                                                  p_.switch_ratio * evidence(*person) + 0.1f * p_.switch_margin);
   };
   Track* best = nullptr;
   for (auto& t : tracks_)

@@ -80,6 +80,7 @@ LaserScorerParameters readLaserScorerParameters(const ros::NodeHandle& pnh)
   readParameter(pnh, "start_score", t.start_score, "a number");
   readParameter(pnh, "switch_scans", t.switch_scans, "an integer");
   readParameter(pnh, "switch_margin", t.switch_margin, "a number");
+  readParameter(pnh, "switch_ratio", t.switch_ratio, "a number");
   readParameter(pnh, "fov_min_deg", t.fov_min_deg, "a number");
   readParameter(pnh, "fov_max_deg", t.fov_max_deg, "a number");
   readParameter(pnh, "fov_range", t.fov_range, "a number");

@@ -42,7 +42,7 @@ void usage()
          "  --leg-min P (0.05)  --max-pair-distance M (0.8)\n"
          "  --fov-min DEG --fov-max DEG (-90 90)  --fov-range M (10)   the field a track starts in\n"
          "  --start-score S (0)  --track-score S (0.2)  --match-score S (0.1)  --gate M (0.3)  --lost-time S (1)\n"
-         "  --confirm-scans N (3)  --switch-scans N (3)  --switch-margin S (0.2)\n"
+         "  --confirm-scans N (3)  --switch-scans N (3)  --switch-margin S (0.2)  --switch-ratio R (2)\n"
          "  --motion-discount D (0.3)   the laser's own motion taken off the motion evidence\n"
          "  --person-score S (0.3)  --background-level B (0.5)   a likely person: score >= S, off the background\n"
          "  --background-time S (5)  --background-cell M (0.1)   the background map of the floor's cells\n"
@@ -85,7 +85,8 @@ void setOption(Options& o, const std::string& a, const std::string& v)
     { "--gate-growth", &p.tracker.gate_growth },    { "--velocity-smoothing", &p.tracker.velocity_smoothing },
     { "--motion-window", &p.tracker.motion_window }, { "--motion-lag", &p.tracker.motion_lag },
     { "--motion-discount", &p.tracker.motion_discount },
-    { "--switch-margin", &p.tracker.switch_margin }, { "--background-level", &p.tracker.background_level },
+    { "--switch-margin", &p.tracker.switch_margin }, { "--switch-ratio", &p.tracker.switch_ratio },
+    { "--background-level", &p.tracker.background_level },
     { "--person-score", &p.tracker.person_score },
     { "--background-time", &p.tracker.background.time_constant }, { "--background-cell", &p.tracker.background.cell } };
   const std::map<std::string, int*> ints = { { "--max-gap-beams", &p.segmentation.max_gap_beams },

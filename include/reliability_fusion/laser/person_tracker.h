@@ -65,6 +65,10 @@ struct PersonTrackerParameters
   /// the others), this much higher; any track while the person is unseen. A likely person seen
   /// takes over at once from a track that is not one.
   float switch_margin = 0.2f;
+  /// Between tracks that are not likely people, also better: switch_ratio times the person's
+  /// evidence plus a tenth of switch_margin, when that is less (a clear lead among tracks that
+  /// all look like furniture, where 0.2 more evidence than 0.01 is not to be had).
+  float switch_ratio = 2.0f;
   /// The field the person must be in: azimuth (x forward, degrees) and range (m).
   float fov_min_deg = -90.0f, fov_max_deg = 90.0f, fov_range = 10.0f;
   float score_floor = 0.01f;    ///< track scores stay in [score_floor, 1 - score_floor]

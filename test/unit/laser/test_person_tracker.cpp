@@ -170,6 +170,51 @@ TEST(PersonTracker, ALikelyPersonTakesOverAtOnceFromATrackThatIsNot)
   }
 }
 
+TEST(PersonTracker, AmongTracksThatAreNoLikelyPersonTwiceTheEvidenceLeads)
+{
+  // two still objects, neither a likely person: A 1 m away (candidate 0.5: track score 0.02) is
+  // the person from the start; B 2 m away (candidate 0.9: 0.16) from scan 10. B's evidence is
+  // not switch_margin (0.2) more than A's, but it is more than switch_ratio (2) times A's plus
+  // 0.02: B becomes the person once it has led for switch_scans scans; with switch_ratio 10, A stays
+  for (const float ratio : { 2.0f, 10.0f })
+  {
+    PersonTrackerParameters p = calibrated();
+    p.switch_ratio = ratio;
+    PersonTracker t(p);
+    TrackUpdate u;
+    std::uint32_t a = 0;
+    int switched_at = -1;
+    float score_a = 0.0f, score_b = 0.0f;
+    for (int k = 0; k < 30; ++k)
+    {
+      std::vector<PersonCandidate> c = { person(1.0f, 0.0f, 0.5f) };
+      if (k >= 10)
+        c.push_back(person(2.0f, 0.5f, 0.9f));
+      u = t.update(c, k * kDt);
+      if (k == 5)
+        a = u.id;
+      if (u.switched)
+        switched_at = k;
+      for (const auto& s : u.tracks)
+        (s.candidate == 0 ? score_a : score_b) = s.score;
+    }
+    EXPECT_NEAR(score_a, 0.02f, 0.01f) << "A: still, candidate 0.5";
+    EXPECT_NEAR(score_b, 0.16f, 0.03f) << "B: still, candidate 0.9 (below person_score: no likely person)";
+    ASSERT_TRUE(u.detected);
+    if (ratio == 2.0f)
+    {
+      EXPECT_NE(u.id, a);
+      EXPECT_NEAR(u.position.x(), 2.0f, 1e-4f);
+      EXPECT_EQ(switched_at, 14) << "confirmed at 12, then 3 scans ahead";
+    }
+    else
+    {
+      EXPECT_EQ(u.id, a);
+      EXPECT_EQ(switched_at, -1);
+    }
+  }
+}
+
 TEST(PersonTracker, AWalkerFartherAwayIsPreferredToFurnitureOnTheBackground)
 {
   // a leg-like post 1.2 m away scoring 0.7 (the score is the candidate's here), and from 2 s on a
@@ -400,4 +445,7 @@ TEST(PersonTracker, BadParametersAreNamed)
   p = PersonTrackerParameters();
   p.background.time_constant = 0.0f;
   named(p, "background_time");
+  p = PersonTrackerParameters();
+  p.switch_ratio = 0.5f;
+  named(p, "switch_ratio");
 }
