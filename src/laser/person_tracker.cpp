@@ -267,8 +267,10 @@ void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
     }
     if (rank(t) > rank(*best))
       continue;
+    // between likely people: one seen in this scan before one that is not, then the nearer
+    const bool seen_first = (t.candidate >= 0) != (best->candidate >= 0);
     const bool nearer = inScan(predicted(t, stamp)).norm() < inScan(predicted(*best, stamp)).norm();
-    if (rank(t) == 0 ? nearer : evidence(t) > evidence(*best))
+    if (rank(t) == 0 ? (seen_first ? t.candidate >= 0 : nearer) : evidence(t) > evidence(*best))
       best = &t;
   }
   if (!person)

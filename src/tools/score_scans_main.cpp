@@ -40,7 +40,7 @@ void usage()
          "  --model FILE             leg model YAML (scripts/calibrate-laser); default: the calibrated one\n"
          "  --min-range M (0.3)  --max-range M (10)  --jump-distance M (0.13)  --max-gap-beams N (1)\n"
          "  --leg-min P (0.05)  --max-pair-distance M (0.8)\n"
-         "  --fov-min DEG --fov-max DEG (-90 90)  --fov-range M (10)   the field a track starts in\n"
+         "  --fov-min DEG --fov-max DEG (-90 90)  --fov-range M (10)   the field the person must be in\n"
          "  --start-score S (0)  --track-score S (0.2)  --match-score S (0.1)  --gate M (0.3)  --lost-time S (1)\n"
          "  --confirm-scans N (3)  --switch-scans N (3)  --switch-margin S (0.2)  --switch-ratio R (2)\n"
          "  --motion-discount D (0.3)   the laser's own motion taken off the motion evidence\n"

@@ -32,7 +32,8 @@ struct LaserScorerParameters
   std::size_t max_beams = kMaxScanBeams;  ///< larger scans are rejected as malformed
   /// s: the person's track unseen for up to this long (a leg hidden behind the other, a scan
   /// that missed the legs) is still reported, with its score, at its prediction; longer: not
-  /// detected. 0: only a person seen in the scan is reported.
+  /// detected. 0: only a person seen in the scan is reported. Beyond the tracker's lost_time the
+  /// track is gone: a longer hold_time changes nothing.
   double hold_time = 0.25;
 
   /// Throws std::invalid_argument naming the first bad parameter and its range.
@@ -48,7 +49,7 @@ struct LaserScore
   bool has_track = false;       ///< a confirmed track (seen, or coasting on its prediction)
   Eigen::Vector3f position = Eigen::Vector3f::Zero();  ///< the person (or the prediction), scan frame, z = 0
   Eigen::Vector2f velocity = Eigen::Vector2f::Zero();  ///< m/s, scan frame
-  int tracked = -1;             ///< index into people when detected
+  int tracked = -1;             ///< index into people when seen (-1 while held unseen)
   bool switched = false;        ///< the track moved to a better person in this scan
   bool time_jump = false;       ///< the stamp went backwards: the tracker was reset
   ScanMotion ego_motion;        ///< the laser's motion since the last scan (invalid: taken as none)

@@ -5,10 +5,11 @@
 // smoothed candidate score with the distance it moved (the leg model's track weights); a
 // background map of the same frame says how long the cells under its legs have held returns.
 // The person reported is the nearest likely person in the field of view (score >= person_score,
-// off the background), else the most person-like confirmed track; it is kept while it lives and
-// stays in the field, and given up for a clearly better track seen for switch_scans scans (at
-// once for a new track where the unseen person would be, and for a likely person seen when the
-// person is not one). Positions in and out are in the scan's frame. ROS-free.
+// off the background; one seen in the scan before one that is not), else the most person-like
+// confirmed track; it is kept while it lives and stays in the field, and given up for a clearly
+// better track seen for switch_scans scans (at once for a new track where the unseen person would
+// be, and for a likely person seen when the person is not one). Positions in and out are in the
+// scan's frame. ROS-free.
 #pragma once
 
 #include <cstdint>

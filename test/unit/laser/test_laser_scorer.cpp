@@ -137,7 +137,10 @@ TEST(LaserScorer, APersonMissedForAScanIsStillReportedAtThePrediction)
 // scans can then score above 0.5; see docs/laser_scorer.md.)
 TEST(LaserScorer, FurniturePassedByADrivingRobotIsNoPerson)
 {
-  LaserScorer scorer{ LaserScorerParameters() };
+  LaserScorerParameters p;
+  p.tracker.fov_min_deg = -180.0f;  // the whole scan: the furniture behind the robot too
+  p.tracker.fov_max_deg = 180.0f;
+  LaserScorer scorer(p);
   std::mt19937 rng(2);
   int reported = 0;
   for (int k = 0; k < 40; ++k)
@@ -247,7 +250,10 @@ TEST(LaserScorer, RealScansOfAnEmptyRoomFromADrivingRobot)
 {
   const auto scans = readScans(std::string(LASER_TEST_DATA_DIR) + "/negative_2_rear_scans.csv");
   ASSERT_EQ(scans.size(), 8u);
-  LaserScorer scorer{ LaserScorerParameters() };
+  LaserScorerParameters p;
+  p.tracker.fov_min_deg = -180.0f;  // the whole scan
+  p.tracker.fov_max_deg = 180.0f;
+  LaserScorer scorer(p);
   for (const auto& s : scans)
   {
     const LaserScore r = scorer.process(s);

@@ -124,7 +124,8 @@ TEST(PersonTracker, ItGivesUpAWrongTrackForABetterOne)
       EXPECT_EQ(u.candidate, 1);
     }
   }
-  // confirmed at k = 7, better by switch_margin as soon as it moves, then switch_scans (3) scans
+  // confirmed at k = 7; it takes over once it has led for switch_scans (3) scans, or at once when
+  // it is a likely person (the next test)
   EXPECT_GE(switched_at, 8);
   EXPECT_LE(switched_at, 16);
 }
@@ -213,6 +214,47 @@ TEST(PersonTracker, AmongTracksThatAreNoLikelyPersonTwiceTheEvidenceLeads)
       EXPECT_EQ(switched_at, -1);
     }
   }
+}
+
+TEST(PersonTracker, APersonSeenIsPreferredToANearerOneUnseen)
+{
+  // three walkers 1.5, 2.5 and 4 m ahead (the farthest from scan 5), all likely people by scan
+  // 15; the nearest is the person. From
+  // scan 20 the two nearer ones are hidden (0.5 s, within lost_time): the person moves to the
+  // walker who is seen, not to the nearer one coasting on its prediction
+  PersonTracker t(calibrated());
+  std::uint32_t far = 0;
+  int switched_at = -1;
+  TrackUpdate u;
+  for (int k = 0; k < 25; ++k)
+  {
+    const float y = -1.0f + 0.1f * static_cast<float>(k);
+    std::vector<PersonCandidate> c;
+    if (k < 20)
+    {
+      c.push_back(person(1.5f, y, 0.9f));
+      c.push_back(person(2.5f, y + 0.5f, 0.9f));
+    }
+    if (k >= 5)
+      c.push_back(person(4.0f, -y, 0.9f));
+    u = t.update(c, k * kDt);
+    if (k == 15)
+    {
+      ASSERT_TRUE(u.detected);
+      EXPECT_NEAR(u.position.x(), 1.5f, 1e-3f) << "the nearest";
+      for (const auto& s : u.tracks)
+      {
+        if (std::abs(s.position.x() - 4.0f) < 0.1f)
+          far = s.id;
+      }
+    }
+    if (k >= 20 && u.switched && switched_at < 0)
+      switched_at = k;
+  }
+  ASSERT_NE(far, 0u);
+  EXPECT_EQ(u.id, far);
+  EXPECT_TRUE(u.detected);
+  EXPECT_EQ(switched_at, 22) << "the person unseen, the challenger ahead for switch_scans (3) scans";
 }
 
 TEST(PersonTracker, AWalkerFartherAwayIsPreferredToFurnitureOnTheBackground)
@@ -447,5 +489,7 @@ TEST(PersonTracker, BadParametersAreNamed)
   named(p, "background_time");
   p = PersonTrackerParameters();
   p.switch_ratio = 0.5f;
+  named(p, "switch_ratio");
+  p.switch_ratio = std::nanf("");
   named(p, "switch_ratio");
 }
