@@ -18,7 +18,7 @@ void BackgroundParameters::validate() const
     throw std::invalid_argument(parameterError("background_time", time_constant, "in (0, 3600] s"));
   if (max_cells < 1000 || max_cells > 100000000)
     throw std::invalid_argument(
-        parameterError("background_cells", std::to_string(max_cells), "an integer in [1000, 1e8]"));
+        parameterError("background max_cells", std::to_string(max_cells), "an integer in [1000, 1e8]"));
 }
 
 BackgroundMap::BackgroundMap(const BackgroundParameters& parameters) : p_(parameters)

@@ -74,7 +74,8 @@ LaserScore LaserScorer::process(const PlanarScan& scan)
   }
   const TrackUpdate u = tracker_->update(r.people, scan.stamp, r.ego_motion.current_to_previous, &points);
   r.seen = u.detected;
-  r.detected = u.detected || (u.has_track && parameters_.hold_time > 0.0 && u.unseen <= parameters_.hold_time + 1e-6);
+  const bool held = u.has_track && parameters_.hold_time > 0.0 && u.unseen <= parameters_.hold_time + 1e-6;
+  r.detected = u.detected || held;
   r.score = r.detected ? u.score : 0.0f;
   r.track_id = u.id;
   r.has_track = u.has_track;

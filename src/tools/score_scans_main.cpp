@@ -198,8 +198,7 @@ void writeDetails(FILE* segments, FILE* people, FILE* tracks, FILE* motion, std:
     const TrackState& t = r.tracks[i];
     std::fprintf(tracks, "%zu,%.9f,%u,%.4f,%.4f,%d,%d,%.4f,%.4f,%.4f,%.4f,%.6f,%d,%d\n", k, stamp, t.id,
                  t.position.x(), t.position.y(), t.hits, t.candidate, t.shape_logit, t.moved, t.jitter, t.background,
-                 t.score,
-                 t.id == r.track_id ? 1 : 0, r.ego_motion.valid ? 1 : 0);
+                 t.score, t.id == r.track_id ? 1 : 0, r.ego_motion.valid ? 1 : 0);
   }
   for (std::size_t i = 0; segments && i < r.segments.size(); ++i)
   {

@@ -4,8 +4,8 @@
 // hit rate per cell, with a time constant, as a share of the rate of a cell hit in every scan since
 // the map began: on a map older than a few time constants, a cell hit in every scan for one time
 // constant reads 0.63, for three 0.95; on a young map, a cell hit since it began reads 1 at once
-// (the furniture is background from the first scans). Cells are kept in a hash map and pruned
-// when they have faded.
+// (the furniture is background from the first scans). Cells are kept in a hash map; beyond
+// max_cells the most faded are pruned.
 // ROS-free (std + Eigen).
 #pragma once
 
