@@ -48,6 +48,8 @@ void PersonTrackerParameters::validate() const
     throw std::invalid_argument(parameterError("max_speed", max_speed, "in (0, 20] m/s"));
   if (!(motion_window > 0.0f && motion_window <= 10.0f))
     throw std::invalid_argument(parameterError("motion_window", motion_window, "in (0, 10] s"));
+  if (!(person_moved >= 0.0f && person_moved <= 2.0f))
+    throw std::invalid_argument(parameterError("person_moved", person_moved, "in [0, 2] m"));
   if (!(motion_discount >= 0.0f && motion_discount <= 1.0f))
     throw std::invalid_argument(parameterError("motion_discount", motion_discount, "in [0, 1]"));
   if (!(motion_lag > 0.0f && motion_lag < motion_window))
@@ -145,6 +147,7 @@ void PersonTracker::remember(Track& t, const PersonCandidate& c, double stamp)
     }
   }
   t.moved = old ? std::min(2.0f, moved) : 0.0f;
+  t.walked = t.walked || t.moved >= p_.person_moved;
   t.history.push_back({ stamp, pose_ * c.foot_a, pose_ * c.foot_b, pose_ });
   const float under =
       0.5f * (background_.level(t.history.back().a, stamp) + background_.level(t.history.back().b, stamp));
@@ -238,7 +241,7 @@ void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
   };
   for (auto& t : tracks_)
     if (t.candidate >= 0 && t.streak >= p_.confirm_scans && t.score >= p_.person_score &&
-        t.background < p_.background_level)
+        t.background < p_.background_level && t.walked)
       t.likely = true;
   Track* person = find(person_);
   if (person && !p_.inField(inScan(predicted(*person, stamp))))
@@ -309,7 +312,9 @@ void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
   u.candidate = person->candidate;
   u.position = inScan(predicted(*person, stamp));
   u.velocity = pose_.linear().transpose() * person->velocity;
-  u.score = person->score;
+  u.score = person->walked || !p_.discount_background
+                ? person->score
+                : std::max(p_.score_floor, evidence(*person));
   u.unseen = stamp - person->seen;
 }
 

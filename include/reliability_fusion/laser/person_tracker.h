@@ -5,8 +5,8 @@
 // smoothed candidate score with the distance it moved (the leg model's track weights); a
 // background map of the same frame says how long the cells under its legs have held returns.
 // The person reported is the nearest likely person in the field of view (score >= person_score,
-// off the background; one seen in the scan before one that is not), else the most person-like
-// confirmed track; it is kept while it lives and stays in the field, and given up for a clearly
+// off the background, seen to move; one seen in the scan before one that is not), else the most
+// person-like confirmed track (reported at its evidence while it has not been seen to move); it is kept while it lives and stays in the field, and given up for a clearly
 // better track seen for switch_scans scans (at once for a new track where the unseen person would
 // be, and for a likely person seen when the person is not one). Positions in and out are in the
 // scan's frame. ROS-free.
@@ -56,6 +56,14 @@ struct PersonTrackerParameters
   /// legs off the background; once one, one while the track lives (a walker who stops is still
   /// the person).
   float person_score = 0.3f;
+  /// ... and seen to move at least this far once (the motion evidence, m): a walker, not a still
+  /// thing that a driving or turning robot has only just brought into view (its cells are new to
+  /// the background). 0: no motion asked for.
+  float person_moved = 0.1f;
+  /// The person reported when no track is a likely person: its evidence, score x (1 - background),
+  /// is the score reported (its shape is what a person's could be, its cells have held returns
+  /// like furniture's); false: its score.
+  bool discount_background = true;
   // the person
   /// Least track score of the person reported at all. 0: any confirmed track, however low its
   /// score (a standing person and a table leg look alike: the score tells them apart as far as
@@ -132,6 +140,7 @@ private:
     int hits = 0, streak = 0, candidate = -1;  // streak: scans seen in a row, up to this one
     float shape_logit = 0.0f, moved = 0.0f, score = 0.0f, jitter = 0.0f, background = 0.0f;
     bool likely = false;  // it has been a likely person: it stays one while it lives
+    bool walked = false;  // it was seen to move person_moved once
     struct Seen
     {
       double stamp;

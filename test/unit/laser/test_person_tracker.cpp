@@ -261,10 +261,13 @@ TEST(PersonTracker, AWalkerFartherAwayIsPreferredToFurnitureOnTheBackground)
 {
   // a leg-like post 1.2 m away scoring 0.7 (the score is the candidate's here), and from 2 s on a
   // person scoring 0.8 walking across 3 m away: with the scans' returns the post's cells are
-  // background and the walker is the person; without them, the nearer post stays the person
+  // background and the walker is the person; without them (and with no motion asked of a likely
+  // person, person_moved 0: the next test), the nearer post stays the person
   for (const bool with_returns : { true, false })
   {
-    PersonTracker t{ PersonTrackerParameters() };
+    PersonTrackerParameters p;
+    p.person_moved = 0.0f;
+    PersonTracker t(p);
     std::uint32_t post = 0;
     TrackUpdate u;
     for (int k = 0; k < 60; ++k)
@@ -307,6 +310,76 @@ TEST(PersonTracker, AWalkerFartherAwayIsPreferredToFurnitureOnTheBackground)
       EXPECT_EQ(u.id, post) << "0.8 is not switch_margin (0.2) above 0.7";
     }
   }
+}
+
+TEST(PersonTracker, AStillThingIsNoLikelyPersonAndIsReportedAtItsEvidence)
+{
+  // A leg-like thing (score 0.9; the score is the candidate's here) that the laser only brings
+  // into view at 5 s (as a turning robot does: its cells are new to the background), still; from
+  // 7 s a person scoring 0.8 walks across 3 m away. The thing never moves person_moved (0.1 m):
+  // no likely person, and reported at its evidence, score x (1 - background), below its score.
+  // The walker is seen to move: a likely person, who takes over at once though farther away.
+  // With person_moved 0 (no motion asked for), the thing is a likely person, reported at its
+  // score, and as the nearer it stays the person; with discount_background false it is reported
+  // at its score, and still given up for the walker
+  for (const float moved : { 0.1f, 0.0f })
+    for (const bool discount : { true, false })
+    {
+      PersonTrackerParameters p;
+      p.person_moved = moved;
+      p.discount_background = discount;
+      p.switch_scans = 50;  // a likely person's takeover alone
+      PersonTracker t(p);
+      TrackUpdate u;
+      std::uint32_t thing = 0;
+      int switched_at = -1;
+      for (int k = 0; k < 90; ++k)
+      {
+        std::vector<PersonCandidate> c;
+        std::vector<Eigen::Vector2f> returns = { Eigen::Vector2f(8.0f, -2.0f) };  // a wall
+        if (k >= 50)
+        {
+          c.push_back(person(1.0f, 0.5f, 0.9f));
+          returns.emplace_back(1.0f, 0.5f);
+        }
+        if (k >= 70)
+        {
+          const float y = -1.5f + 0.1f * static_cast<float>(k - 70);  // 1 m/s
+          c.push_back(person(3.0f, y, 0.8f));
+          returns.emplace_back(3.0f, y);
+        }
+        u = t.update(c, k * kDt, Eigen::Isometry2f::Identity(), &returns);
+        if (u.switched && switched_at < 0)
+          switched_at = k;
+        if (k == 65)
+        {
+          ASSERT_TRUE(u.detected);
+          thing = u.id;
+          ASSERT_EQ(u.tracks.size(), 1u);
+          const TrackState& s = u.tracks[0];
+          EXPECT_NEAR(s.score, 0.9f, 1e-4f);
+          EXPECT_GT(s.background, 0.2f) << "held for 1.5 s";
+          EXPECT_LT(s.background, 0.5f) << "off the background: not what keeps it from being a likely person";
+          if (moved > 0.0f && discount)
+            EXPECT_NEAR(u.score, 0.9f * (1.0f - s.background), 1e-4f) << "its evidence";
+          else
+            EXPECT_NEAR(u.score, 0.9f, 1e-4f) << "its score";
+        }
+      }
+      ASSERT_TRUE(u.detected);
+      if (moved > 0.0f)
+      {
+        EXPECT_NE(u.id, thing);
+        EXPECT_NEAR(u.position.x(), 3.0f, 1e-4f) << "the walker";
+        EXPECT_EQ(switched_at, 75) << "seen to move from 75 (motion_lag 0.5 s): a likely person at once";
+        EXPECT_NEAR(u.score, 0.8f, 1e-4f) << "a likely person is reported at its score";
+      }
+      else
+      {
+        EXPECT_EQ(u.id, thing) << "both likely people: the nearer";
+        EXPECT_EQ(switched_at, -1);
+      }
+    }
 }
 
 TEST(PersonTracker, AWalkerWhoStopsStaysThePerson)
@@ -492,4 +565,9 @@ TEST(PersonTracker, BadParametersAreNamed)
   named(p, "switch_ratio");
   p.switch_ratio = std::nanf("");
   named(p, "switch_ratio");
+  p = PersonTrackerParameters();
+  p.person_moved = -0.1f;
+  named(p, "person_moved");
+  p.person_moved = std::nanf("");
+  named(p, "person_moved");
 }
