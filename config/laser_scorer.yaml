@@ -56,7 +56,8 @@ icp_max_rotation_deg: 30.0
 person_score: 0.3          # a likely person's least track score ...
 background_level: 0.5      # ... and most background under its legs ...
 person_moved: 0.1          # ... and m it was seen to move once (its own motion removed), [0, 2]
-discount_background: true  # a person never seen to move: score x (1 - background) is reported
+still_score: 0.45          # the most a person never seen to move person_moved is reported at:
+                           # maybe a person (a standing person and leg-like furniture look alike); 1: no limit
 start_score: 0.0           # least track score of the person at all; 0: any confirmed track
 switch_scans: 3            # scans a better track must be seen before the person moves to it
 switch_margin: 0.2         # better: a score (evidence) this much higher; at once: a likely person

@@ -24,6 +24,7 @@ void PersonTrackerParameters::validate() const
   background.validate();
   unit("background_level", background_level);
   unit("person_score", person_score);
+  unit("still_score", still_score);
   unit("track_score", track_score);
   unit("match_score", match_score);
   unit("start_score", start_score);
@@ -294,6 +295,12 @@ void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
     const bool promoted = best->candidate >= 0 && rank(*best) < rank(*person);
     if (challenger_scans_ >= p_.switch_scans || taken_over || promoted)
     {
+      if (taken_over)
+      {
+        // the same person on a new track: what the old one had shown holds
+        best->walked = best->walked || person->walked;
+        best->likely = best->likely || person->likely;
+      }
       person = best;
       u.switched = true;
       challenger_scans_ = 0;
@@ -312,9 +319,7 @@ void PersonTracker::choosePerson(TrackUpdate& u, double stamp)
   u.candidate = person->candidate;
   u.position = inScan(predicted(*person, stamp));
   u.velocity = pose_.linear().transpose() * person->velocity;
-  u.score = person->walked || !p_.discount_background
-                ? person->score
-                : std::max(p_.score_floor, evidence(*person));
+  u.score = person->walked ? person->score : std::min(person->score, p_.still_score);
   u.unseen = stamp - person->seen;
 }
 

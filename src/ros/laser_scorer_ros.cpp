@@ -78,7 +78,7 @@ LaserScorerParameters readLaserScorerParameters(const ros::NodeHandle& pnh)
   readParameter(pnh, "background_level", t.background_level, "a number");
   readParameter(pnh, "person_score", t.person_score, "a number");
   readParameter(pnh, "person_moved", t.person_moved, "a number");
-  readParameter(pnh, "discount_background", t.discount_background, "true or false");
+  readParameter(pnh, "still_score", t.still_score, "a number");
   readParameter(pnh, "start_score", t.start_score, "a number");
   readParameter(pnh, "switch_scans", t.switch_scans, "an integer");
   readParameter(pnh, "switch_margin", t.switch_margin, "a number");

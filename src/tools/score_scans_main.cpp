@@ -46,7 +46,7 @@ void usage()
          "  --motion-discount D (0.3)   the laser's own motion taken off the motion evidence\n"
          "  --person-score S (0.3)  --background-level B (0.5)  --person-moved M (0.1)   a likely person: score >= S,\n"
          "                           off the background, seen to move M once\n"
-         "  --discount-background 0|1 (1)   no likely person: the track's score x (1 - background) is reported\n"
+         "  --still-score S (0.45)   the most a person never seen to move M is reported at (1: no limit)\n"
          "  --background-time S (5)  --background-cell M (0.1)   the background map of the floor's cells\n"
          "  --ego-motion 0|1 (1)     the laser's own motion from scan matching (0: the laser stands still)\n"
          "  --hold-time S (0.25)     the person unseen for up to S is still reported, at its prediction\n"
@@ -90,6 +90,7 @@ void setOption(Options& o, const std::string& a, const std::string& v)
     { "--switch-margin", &p.tracker.switch_margin }, { "--switch-ratio", &p.tracker.switch_ratio },
     { "--background-level", &p.tracker.background_level },
     { "--person-score", &p.tracker.person_score }, { "--person-moved", &p.tracker.person_moved },
+    { "--still-score", &p.tracker.still_score },
     { "--background-time", &p.tracker.background.time_constant }, { "--background-cell", &p.tracker.background.cell } };
   const std::map<std::string, int*> ints = { { "--max-gap-beams", &p.segmentation.max_gap_beams },
                                                     { "--confirm-scans", &p.tracker.confirm_scans },
@@ -107,12 +108,6 @@ void setOption(Options& o, const std::string& a, const std::string& v)
     if (v != "0" && v != "1")
       throw Usage("option --ego-motion: '" + v + "' is not 0 or 1");
     p.ego_motion = v == "1";
-  }
-  else if (a == "--discount-background")
-  {
-    if (v != "0" && v != "1")
-      throw Usage("option --discount-background: '" + v + "' is not 0 or 1");
-    p.tracker.discount_background = v == "1";
   }
   else if (a == "--model")
   {

@@ -6,7 +6,8 @@
 // background map of the same frame says how long the cells under its legs have held returns.
 // The person reported is the nearest likely person in the field of view (score >= person_score,
 // off the background, seen to move; one seen in the scan before one that is not), else the most
-// person-like confirmed track (reported at its evidence while it has not been seen to move); it is kept while it lives and stays in the field, and given up for a clearly
+// person-like confirmed track (reported at no more than still_score while it has not been seen to
+// move); it is kept while it lives and stays in the field, and given up for a clearly
 // better track seen for switch_scans scans (at once for a new track where the unseen person would
 // be, and for a likely person seen when the person is not one). Positions in and out are in the
 // scan's frame. ROS-free.
@@ -58,12 +59,13 @@ struct PersonTrackerParameters
   float person_score = 0.3f;
   /// ... and seen to move at least this far once (the motion evidence, m): a walker, not a still
   /// thing that a driving or turning robot has only just brought into view (its cells are new to
-  /// the background). 0: no motion asked for.
+  /// the background). 0: no motion asked for (nor any limit to the score, still_score).
   float person_moved = 0.1f;
-  /// The person reported when no track is a likely person: its evidence, score x (1 - background),
-  /// is the score reported (its shape is what a person's could be, its cells have held returns
-  /// like furniture's); false: its score.
-  bool discount_background = true;
+  /// The most a person never seen to move person_moved is reported at: the laser cannot tell a
+  /// person standing still from furniture whose arcs look like legs, and most such still things
+  /// are furniture. Below even odds and above the fusion's slow_threshold (0.3): maybe a person,
+  /// never more likely than not. 1: no limit.
+  float still_score = 0.45f;
   // the person
   /// Least track score of the person reported at all. 0: any confirmed track, however low its
   /// score (a standing person and a table leg look alike: the score tells them apart as far as
@@ -110,7 +112,7 @@ struct TrackUpdate
   bool has_track = false;       ///< a person (seen, or coasting)
   Eigen::Vector2f position = Eigen::Vector2f::Zero();  ///< the person seen, else the prediction
   Eigen::Vector2f velocity = Eigen::Vector2f::Zero();
-  float score = 0.0f;           ///< the person's track score
+  float score = 0.0f;           ///< the person's track score (at most still_score until seen to move)
   double unseen = 0.0;          ///< s since the person was last seen (0: seen in this scan)
   bool switched = false;        ///< the person moved to a better track in this scan
   bool time_jump = false;       ///< the stamp went backwards: the tracker was reset first

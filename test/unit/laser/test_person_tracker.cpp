@@ -312,22 +312,22 @@ TEST(PersonTracker, AWalkerFartherAwayIsPreferredToFurnitureOnTheBackground)
   }
 }
 
-TEST(PersonTracker, AStillThingIsNoLikelyPersonAndIsReportedAtItsEvidence)
+TEST(PersonTracker, AStillThingIsNoLikelyPersonAndIsReportedAtMostAtStillScore)
 {
   // A leg-like thing (score 0.9; the score is the candidate's here) that the laser only brings
   // into view at 5 s (as a turning robot does: its cells are new to the background), still; from
   // 7 s a person scoring 0.8 walks across 3 m away. The thing never moves person_moved (0.1 m):
-  // no likely person, and reported at its evidence, score x (1 - background), below its score.
-  // The walker is seen to move: a likely person, who takes over at once though farther away.
-  // With person_moved 0 (no motion asked for), the thing is a likely person, reported at its
-  // score, and as the nearer it stays the person; with discount_background false it is reported
-  // at its score, and still given up for the walker
+  // no likely person, and reported at still_score (0.45), not its score. The walker is seen to
+  // move: a likely person, who takes over at once though farther away and is reported at its
+  // score. With person_moved 0 (no motion asked for), the thing is a likely person, reported at
+  // its score, and as the nearer it stays the person; with still_score 1 it is reported at its
+  // score, and still given up for the walker
   for (const float moved : { 0.1f, 0.0f })
-    for (const bool discount : { true, false })
+    for (const float still : { 0.45f, 1.0f })
     {
       PersonTrackerParameters p;
       p.person_moved = moved;
-      p.discount_background = discount;
+      p.still_score = still;
       p.switch_scans = 50;  // a likely person's takeover alone
       PersonTracker t(p);
       TrackUpdate u;
@@ -360,8 +360,8 @@ TEST(PersonTracker, AStillThingIsNoLikelyPersonAndIsReportedAtItsEvidence)
           EXPECT_NEAR(s.score, 0.9f, 1e-4f);
           EXPECT_GT(s.background, 0.2f) << "held for 1.5 s";
           EXPECT_LT(s.background, 0.5f) << "off the background: not what keeps it from being a likely person";
-          if (moved > 0.0f && discount)
-            EXPECT_NEAR(u.score, 0.9f * (1.0f - s.background), 1e-4f) << "its evidence";
+          if (moved > 0.0f && still < 1.0f)
+            EXPECT_NEAR(u.score, 0.45f, 1e-6f) << "still_score";
           else
             EXPECT_NEAR(u.score, 0.9f, 1e-4f) << "its score";
         }
@@ -413,8 +413,40 @@ TEST(PersonTracker, AWalkerWhoStopsStaysThePerson)
     if (s.id == a)
     {
       EXPECT_GT(s.background, 0.5f) << "it is on the background by now: being a likely person is what holds";
+      EXPECT_NEAR(u.score, s.score, 1e-4f) << "seen to move once: its score, not still_score (0.45)";
+      EXPECT_NEAR(u.score, 0.8f, 1e-4f);
     }
   }
+}
+
+TEST(PersonTracker, ANewTrackThatTakesOverThePersonKeepsWhatTheOldOneShowed)
+{
+  // A walks across 2 m ahead for 2 s, is hidden for 0.2 s and reappears 0.6 m to the side, out of
+  // its track's gate, where it stands still: a new track, which takes over the unseen person once
+  // confirmed. It is the same person, seen walking: reported at its score (0.8), not at
+  // still_score (0.45) as a track never seen to move would be
+  PersonTracker t{ PersonTrackerParameters() };
+  TrackUpdate u;
+  std::uint32_t walker = 0;
+  int switched_at = -1;
+  for (int k = 0; k < 40; ++k)
+  {
+    std::vector<PersonCandidate> c;
+    if (k < 20)
+      c.push_back(person(2.0f, -1.0f + 0.1f * static_cast<float>(k), 0.8f));  // 1 m/s
+    else if (k >= 22)
+      c.push_back(person(2.6f, 1.2f, 0.8f));
+    u = t.update(c, k * kDt);
+    if (k == 19)
+      walker = u.id;
+    if (u.switched && switched_at < 0)
+      switched_at = k;
+  }
+  EXPECT_EQ(switched_at, 24) << "confirmed in its third scan";
+  ASSERT_TRUE(u.detected);
+  EXPECT_NE(u.id, walker);
+  EXPECT_NEAR(u.position.x(), 2.6f, 1e-4f);
+  EXPECT_NEAR(u.score, 0.8f, 1e-4f);
 }
 
 TEST(PersonTracker, OnlyPeopleInTheFieldOfViewAreReported)
@@ -570,4 +602,9 @@ TEST(PersonTracker, BadParametersAreNamed)
   named(p, "person_moved");
   p.person_moved = std::nanf("");
   named(p, "person_moved");
+  p.person_moved = 2.5f;
+  named(p, "person_moved");
+  p = PersonTrackerParameters();
+  p.still_score = 1.5f;
+  named(p, "still_score");
 }
