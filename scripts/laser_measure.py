@@ -11,6 +11,7 @@
 # field would; figures with the default field (the forward half) and with the whole 270-degree
 # scan are printed beside them.
 import csv
+import glob
 import math
 import os
 import sys
@@ -53,32 +54,75 @@ def near_labelled(row, legs):
     return any(math.hypot(x - px, y - py) <= 0.5 for px, py, _ in le.label_people(legs))
 
 
+def positive_bags(data):
+    """(number, path) of every annotated positive_N_extracted.bag beside the known ones."""
+    folder = os.path.dirname(os.path.join(data, le.POSITIVE))
+    out = []
+    for path in glob.glob(os.path.join(folder, "positive_*_extracted.bag")):
+        k = os.path.basename(path)[len("positive_"):-len("_extracted.bag")]
+        if k.isdigit():
+            out.append((int(k), path))
+    return sorted(out)
+
+
+def split_of(k):
+    return "training" if k in le.TRAIN_POSITIVES else "held out" if k in le.HELD_OUT_POSITIVES else "new"
+
+
 def positives(tool, data, out, extra, tag):
-    lines, totals = [], {"training": [0, 0], "held out": [0, 0]}
-    for k in sorted(le.TRAIN_POSITIVES + le.HELD_OUT_POSITIVES):
-        bag = os.path.join(data, le.POSITIVE % k)
-        rows = scores(tool, bag, "/training_scan", out, "pos%d_%s" % (k, tag), extra)
+    """Annotated scans whose reported person is near an annotated one, per bag and per split:
+    training (the calibration saw it), held out, and new (a bag the split does not name)."""
+    lines, totals = [], {}
+    for k, bag in positive_bags(data):
         labels = le.read_labels(bag)
+        if not labels:
+            lines.append("  %s: no annotated /training_scan, skipped" % os.path.basename(bag))
+            continue
+        rows = scores(tool, bag, "/training_scan", out, "pos%d_%s" % (k, tag), extra)
         good = sum(near_labelled(r, legs) for r, legs in zip(rows, labels))
-        split = "training" if k in le.TRAIN_POSITIVES else "held out"
+        split = split_of(k)
+        totals.setdefault(split, [0, 0])
         totals[split][0] += good
         totals[split][1] += len(labels)
         lines.append("  positive_%d_extracted.bag (%s): %d of %d annotated scans (%.1f%%)" %
                      (k, split, good, len(labels), 100.0 * good / len(labels)))
-    for split, (good, n) in totals.items():
-        lines.append("  -> %s: %d of %d (%.1f%%)" % (split, good, n, 100.0 * good / n))
+    for split in ("training", "held out", "new"):
+        if split in totals:
+            good, n = totals[split]
+            lines.append("  -> %s: %d of %d (%.1f%%)" % (split, good, n, 100.0 * good / n))
     return lines, totals
+
+
+def laser_topics(bag):
+    import rosbag
+    with rosbag.Bag(bag) as b:
+        return sorted(t for t, info in b.get_type_and_topic_info().topics.items()
+                      if info.msg_type == "sensor_msgs/LaserScan")
+
+
+def negative_runs(data):
+    """(bag, topic, split) of every empty-room recording: negative_2.bag's topics by the split, every
+    laser topic of any other negative_N.bag as new."""
+    known = os.path.join(data, le.NEGATIVE)
+    runs = []
+    for bag in sorted(glob.glob(os.path.join(os.path.dirname(known), "negative_*.bag"))):
+        if os.path.samefile(bag, known) if os.path.exists(known) else False:
+            runs += [(bag, t, "training") for t in le.TRAIN_NEGATIVE_TOPICS]
+            runs += [(bag, t, "held out") for t in le.HELD_OUT_NEGATIVE_TOPICS]
+        else:
+            runs += [(bag, t, "new") for t in laser_topics(bag)]
+    return runs
 
 
 def negatives(tool, data, out, extra, tag):
     lines, total, n_all = [], 0, 0
-    for t in le.TRAIN_NEGATIVE_TOPICS + le.HELD_OUT_NEGATIVE_TOPICS:
-        rows = scores(tool, os.path.join(data, le.NEGATIVE), t, out, "neg%s_%s" % (t.replace("/", "_"), tag), extra)
+    for bag, t, split in negative_runs(data):
+        name = os.path.basename(bag)[:-4]
+        rows = scores(tool, bag, t, out, "%s%s_%s" % (name, t.replace("/", "_"), tag), extra)
         above = [r for r in rows if r["detected"] == "1" and float(r["score"]) > 0.5]
         top = max([float(r["score"]) for r in rows if r["detected"] == "1"], default=0.0)
-        split = "training" if t in le.TRAIN_NEGATIVE_TOPICS else "held out"
-        lines.append("  negative_2.bag %s (%s): %d of %d scans with a person above 0.5 (highest score %.2f)" %
-                     (t, split, len(above), len(rows), top))
+        lines.append("  %s.bag %s (%s): %d of %d scans with a person above 0.5 (highest score %.2f)" %
+                     (name, t, split, len(above), len(rows), top))
         total += len(above)
         n_all += len(rows)
     lines.append("  -> %d of %d scans" % (total, n_all))
@@ -176,10 +220,11 @@ def main():
     os.makedirs(out, exist_ok=True)
     report = ["Laser scorer on the leg_tracker recordings (score_scans defaults; model fitted on positives %s and"
               " negative_2 %s)" % (",".join(map(str, le.TRAIN_POSITIVES)), " ".join(le.TRAIN_NEGATIVE_TOPICS)), ""]
-    lines, rows, person, bag = demo(tool, data, out)
-    png = os.path.join(out, "laser_demo_track.png")
-    plot(rows, person, bag, png)
-    report += lines + ["  plot: %s" % png, ""]
+    if os.path.exists(os.path.join(data, le.DEMO)):
+        lines, rows, person, bag = demo(tool, data, out)
+        png = os.path.join(out, "laser_demo_track.png")
+        plot(rows, person, bag, png)
+        report += lines + ["  plot: %s" % png, ""]
     for title, extra, tag in (("field of view = the annotated arc (+-15 degrees, 5 m)", ARC, "arc"),
                               ("field of view = the default (the forward half, +-90 degrees, 10 m)", [], "default"),
                               ("field of view = the whole scan", WHOLE, "full")):

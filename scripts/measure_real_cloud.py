@@ -94,6 +94,34 @@ def evaluate_labelled(result, clusters, people, ignore, range_limit, fov, tracke
             result.tracked_hits += 1
 
 
+PEOPLE_CLASSES = ('Pedestrian', 'Cyclist', 'Person_sitting', 'Person')  # 'Person': KITTI tracking's sitting person
+
+
+def kitti_frame(result, velodyne, clusters, calib, labels, image, range_limit, fov):
+    """One labelled KITTI frame: its velodyne file, the clusters score_clouds wrote for it, its calib
+    (R0, Tr, P2), its label lines in the object format (type ... h w l x y z ry) and its image (for
+    the camera's view: clusters outside it are unlabelled)."""
+    R0, Tr, P2 = calib
+    boxes, dontcare = kitti_boxes(labels, R0, Tr)
+    points = np.fromfile(velodyne, dtype=np.float32).reshape(-1, 4)[:, :3]
+    width, height = image_size(image)
+    for box in boxes:
+        box['points'] = points_in_box(points, box)
+    people = [x for x in boxes if x['cls'] in PEOPLE_CLASSES]
+    ignore = [x for x in boxes if x not in people and x['cls'] in ('Misc', 'DontCare')]
+    seen = []
+    for c in clusters:
+        u = project(P2, R0, Tr, (c['x'], c['y'], c['z']))
+        if u is None or not (0 <= u[0] < width and 0 <= u[1] < height):
+            continue
+        if any(d[0] <= u[0] <= d[2] and d[1] <= u[1] <= d[3] for d in dontcare) and \
+                not any(in_box(c['x'], c['y'], p) for p in people):
+            continue
+        seen.append(c)
+    tracked = next((c for c in clusters if c['tracked'] == 1), None)
+    evaluate_labelled(result, seen, people, ignore, range_limit, fov, tracked)
+
+
 def kitti(path, tool, fov, range_limit, extra):
     """KITTI object layout: velodyne*/NAME.bin (HDL-64, float32 x y z i), label_2/NAME.txt, calib/NAME.txt
     (3-D boxes h w l x y z ry in the rectified camera frame -> velodyne with R0_rect, Tr_velo_to_cam).
@@ -104,49 +132,69 @@ def kitti(path, tool, fov, range_limit, extra):
     if not bins:
         return None
     tracks, frames = run_score_clouds(tool, bins + ['--each', '--fov-min', str(-fov), '--fov-max', str(fov)], extra)
-    for b, track, clusters in zip(bins, tracks, frames):
+    for b, clusters in zip(bins, frames):
         name = os.path.splitext(os.path.basename(b))[0]
-        R0, Tr, P2 = kitti_calib(os.path.join(path, 'calib', name + '.txt'))
-        boxes, dontcare = kitti_boxes(os.path.join(path, 'label_2', name + '.txt'), R0, Tr)
-        points = np.fromfile(b, dtype=np.float32).reshape(-1, 4)[:, :3]
-        width, height = image_size(os.path.join(path, 'image_2', name + '.png'))
-        for box in boxes:
-            box['points'] = points_in_box(points, box)
-        people = [x for x in boxes if x['cls'] in ('Pedestrian', 'Cyclist', 'Person_sitting')]
-        ignore = [x for x in boxes if x not in people and x['cls'] in ('Misc', 'DontCare')]
-        seen = []
-        for c in clusters:
-            u = project(P2, R0, Tr, (c['x'], c['y'], c['z']))
-            if u is None or not (0 <= u[0] < width and 0 <= u[1] < height):
-                continue
-            if any(d[0] <= u[0] <= d[2] and d[1] <= u[1] <= d[3] for d in dontcare) and \
-                    not any(in_box(c['x'], c['y'], p) for p in people):
-                continue
-            seen.append(c)
-        tracked = next((c for c in clusters if c['tracked'] == 1), None)
-        evaluate_labelled(result, seen, people, ignore, range_limit, fov, tracked)
+        calib = kitti_calib(os.path.join(path, 'calib', name + '.txt'))
+        labels = [line.split() for line in open(os.path.join(path, 'label_2', name + '.txt'))]
+        kitti_frame(result, b, clusters, calib, labels, os.path.join(path, 'image_2', name + '.png'), range_limit, fov)
+    return result
+
+
+def kitti_tracking(path, tool, fov, range_limit, extra):
+    """KITTI tracking layout: velodyne/SEQ/FRAME.bin, label_02/SEQ.txt (one line per box: frame
+    track_id type ... h w l x y z ry), calib/SEQ.txt (R_rect, Tr_velo_cam) and, for the camera's
+    view, image_02/SEQ/FRAME.png. Each sequence is scored as one sequence (the tracker runs across
+    its frames, as on a robot); every frame is then judged as a KITTI object frame. Frames without
+    a label line are frames without a labelled object."""
+    sequences = []
+    for folder in sorted(glob.glob(os.path.join(path, 'velodyne', '*'))):
+        seq = os.path.basename(folder)
+        bins = sorted(glob.glob(os.path.join(folder, '*.bin')))
+        labels = os.path.join(path, 'label_02', seq + '.txt')
+        calib = os.path.join(path, 'calib', seq + '.txt')
+        if bins and os.path.exists(labels) and os.path.exists(calib):
+            sequences.append((seq, bins, labels, calib))
+    if not sequences:
+        return None
+    result = Result('%s (%d sequence%s)' % (os.path.basename(path.rstrip('/')), len(sequences),
+                                            's' if len(sequences) > 1 else ''))
+    for seq, bins, labels, calib in sequences:
+        tracks, frames = run_score_clouds(tool, bins + ['--fov-min', str(-fov), '--fov-max', str(fov)], extra)
+        by_frame = {}
+        for line in open(labels):
+            f = line.split()
+            if len(f) >= 17:
+                by_frame.setdefault(int(f[0]), []).append(f[2:])
+        calibration = kitti_calib(calib)
+        for b, clusters in zip(bins, frames):
+            name = os.path.splitext(os.path.basename(b))[0]
+            kitti_frame(result, b, clusters, calibration, by_frame.get(int(name), []),
+                        os.path.join(path, 'image_02', seq, name + '.png'), range_limit, fov)
     return result
 
 
 def kitti_calib(path):
+    """R0 (rectification), Tr (velodyne -> camera) and P2 from a KITTI calib file: the object
+    layout's 'R0_rect:' and 'Tr_velo_to_cam:', or the tracking layout's 'R_rect' and 'Tr_velo_cam'."""
     c = {}
     for line in open(path):
-        if ':' in line:
-            k, v = line.split(':', 1)
-            c[k.strip()] = np.array([float(x) for x in v.split()])
+        f = line.replace(':', ' ', 1).split()
+        if len(f) > 1:
+            c[f[0]] = np.array([float(x) for x in f[1:]])
     R0 = np.eye(4)
-    R0[:3, :3] = c['R0_rect'].reshape(3, 3)
+    R0[:3, :3] = c['R0_rect' if 'R0_rect' in c else 'R_rect'].reshape(3, 3)
     Tr = np.eye(4)
-    Tr[:3, :4] = c['Tr_velo_to_cam'].reshape(3, 4)
+    Tr[:3, :4] = c['Tr_velo_to_cam' if 'Tr_velo_to_cam' in c else 'Tr_velo_cam'][:12].reshape(3, 4)
     return R0, Tr, c['P2'].reshape(3, 4)
 
 
-def kitti_boxes(path, R0, Tr):
+def kitti_boxes(labels, R0, Tr):
+    """labels: the split lines of a KITTI object label file (type truncated occluded alpha x1 y1 x2 y2
+    h w l x y z ry)."""
     velo_from_rect = np.linalg.inv(R0 @ Tr)
     boxes, dontcare = [], []
-    for line in open(path):
-        f = line.split()
-        if not f:
+    for f in labels:
+        if len(f) < 15:
             continue
         if f[0] == 'DontCare':
             dontcare.append([float(v) for v in f[4:8]])
@@ -305,8 +353,31 @@ def pcl_no_people(path, tool, fov, range_limit, extra):
     return result
 
 
-DATA_SETS = [('kitti_object_*', kitti), ('nuscenes_sample', nuscenes), ('tue_people_recognition', tue),
-             ('pcl_five_people', pcl_five_people), ('pcl_no_people', pcl_no_people)]
+def data_set(path):
+    """The data-set function for a folder, from its layout (any folder name), or None."""
+    has = lambda *names: all(glob.glob(os.path.join(path, n)) for n in names)
+    if has('label_02', 'velodyne', 'calib'):
+        return kitti_tracking
+    if has('label_2', 'velodyne*', 'calib'):
+        return kitti
+    if has('annotations_from_pkl.json', '*LIDAR_TOP*.pcd.bin'):
+        return nuscenes
+    if has('all_five_with_points.bag'):
+        return tue
+    if has('five_people.pcd'):
+        return pcl_five_people
+    if os.path.basename(path.rstrip('/')) == 'pcl_no_people' and has('*.pcd'):
+        return pcl_no_people
+    return None
+
+
+def data_sets(folder):
+    """(path, function) for the folder itself, if it is a data set, else for each of its subfolders."""
+    own = data_set(folder)
+    if own:
+        return [(folder, own)]
+    subfolders = sorted(d for d in glob.glob(os.path.join(folder, '*')) if os.path.isdir(d))
+    return [(d, data_set(d)) for d in subfolders if data_set(d)]
 
 
 def reliability_table(scores):
@@ -402,11 +473,10 @@ def main(argv):
     a = ap.parse_args(argv)
     a.extra = extra
     results = []
-    for pattern, function in DATA_SETS:
-        for path in sorted(glob.glob(os.path.join(a.data, pattern))):
-            r = function(path, a.score_clouds, a.fov, a.range, a.extra)
-            if r is not None:
-                results.append(r)
+    for path, function in data_sets(a.data):
+        r = function(path, a.score_clouds, a.fov, a.range, a.extra)
+        if r is not None:
+            results.append(r)
     if not results:
         print('measure-real-cloud: no known data set in %s' % a.data, file=sys.stderr)
         return 2

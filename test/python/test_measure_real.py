@@ -1,0 +1,94 @@
+"""scripts/measure-real finds the camera's labelled data sets by their layout, under any folder names."""
+import importlib.machinery
+import importlib.util
+import json
+import os
+
+import pytest
+
+SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "measure-real")
+
+
+@pytest.fixture(scope="module")
+def mr():
+    loader = importlib.machinery.SourceFileLoader("measure_real", SCRIPT)
+    spec = importlib.util.spec_from_loader("measure_real", loader)
+    module = importlib.util.module_from_spec(spec)
+    loader.exec_module(module)
+    return module
+
+
+def touch(path):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    open(path, "wb").close()
+    return path
+
+
+def test_coco_json_is_found_anywhere_with_its_people_crowds_and_images_beside_it_or_in_images(tmp_path, mr):
+    ann = tmp_path / "warehouse" / "annotations"
+    ann.mkdir(parents=True)
+    touch(str(tmp_path / "warehouse" / "images" / "a.jpg"))
+    d = {"categories": [{"id": 3, "name": "person"}, {"id": 1, "name": "forklift"}],
+         "images": [{"id": 7, "file_name": "a.jpg"}, {"id": 8, "file_name": "missing.jpg"}],
+         "annotations": [{"image_id": 7, "category_id": 3, "bbox": [10, 20, 30, 100]},
+                         {"image_id": 7, "category_id": 3, "bbox": [0, 0, 50, 50], "iscrowd": 1},
+                         {"image_id": 7, "category_id": 1, "bbox": [200, 20, 90, 90]},
+                         {"image_id": 8, "category_id": 3, "bbox": [1, 1, 2, 2]}]}
+    (ann / "people.json").write_text(json.dumps(d))
+    (ann / "detections.json").write_text(json.dumps([{"image_id": 7, "bbox": [1, 2, 3, 4]}]))  # not a label file
+    sets = mr.coco_people(str(tmp_path))
+    assert list(sets) == ["warehouse/annotations"]
+    (image,) = sets["warehouse/annotations"]  # the image that is not on disk is left out
+    assert os.path.basename(image.path) == "a.jpg"
+    assert image.people == [[10, 20, 40, 120]]  # the forklift is no person
+    assert image.ignore == [[0, 0, 50, 50]]     # a crowd region is neither found nor a false positive
+    assert image.labelled and not image.sequence
+
+
+def test_kitti_object_and_tracking_folders_are_found_under_any_name(tmp_path, mr):
+    obj = tmp_path / "drive" / "frames"
+    touch(str(obj / "image_2" / "000001.png"))
+    touch(str(obj / "image_2" / "000002.png"))  # no label: not a labelled frame
+    (obj / "label_2").mkdir()
+    (obj / "label_2" / "000001.txt").write_text(
+        "Pedestrian 0.00 0 0.1 100 50 140 200 1.7 0.6 0.8 1 1.5 10 0\n"
+        "Cyclist 0.00 0 0.1 300 50 360 200 1.7 0.6 1.8 3 1.5 12 0\n"
+        "Car 0.00 0 0.1 400 50 600 200 1.5 1.6 3.9 5 1.5 15 0\n")
+    seq = tmp_path / "tracking"
+    for k in range(3):
+        touch(str(seq / "image_02" / "0004" / ("%06d.png" % k)))
+    (seq / "label_02").mkdir()
+    (seq / "label_02" / "0004.txt").write_text(
+        "0 2 Person 0 0 0.1 10 10 50 150 1.2 0.6 0.8 1 1.5 6 0\n"
+        "2 2 Pedestrian 0 0 0.1 20 10 60 160 1.7 0.6 0.8 1 1.5 6 0\n"
+        "2 -1 DontCare -1 -1 -10 500 10 560 40 -1000 -1000 -1000 -10 -1 -1 -1\n")
+    objects = mr.kitti_object(str(tmp_path))
+    assert list(objects) == ["drive/frames"]
+    (frame,) = objects["drive/frames"]
+    assert frame.people == [[100.0, 50.0, 140.0, 200.0]] and frame.ignore == [[300.0, 50.0, 360.0, 200.0]]
+    tracking = mr.kitti_tracking(str(tmp_path))
+    assert list(tracking) == ["tracking/0004"]
+    frames = tracking["tracking/0004"]
+    assert [f.people for f in frames] == [[[10.0, 10.0, 50.0, 150.0]], [], [[20.0, 10.0, 60.0, 160.0]]]
+    assert frames[2].ignore == [[500.0, 10.0, 560.0, 40.0]]
+    assert all(f.sequence and f.labelled for f in frames)
+
+
+def test_a_nuscenes_sample_is_found_by_its_annotation_file(tmp_path, mr):
+    folder = tmp_path / "city"
+    touch(str(folder / "x__CAM_FRONT__1.jpg"))
+    sample = {"sample": {"cam_instances": {
+        "CAM_FRONT": [{"bbox": [1, 2, 30, 90], "bbox_label": 7}, {"bbox": [40, 2, 90, 60], "bbox_label": 5}],
+        "CAM_BACK": [{"bbox": [1, 2, 3, 4], "bbox_label": 7}]}}}  # no CAM_BACK image
+    (folder / "annotations_from_pkl.json").write_text(json.dumps(sample))
+    sets = mr.nuscenes_sample(str(tmp_path))
+    (image,) = sets["city"]
+    assert image.people == [[1, 2, 30, 90]] and image.ignore == [[40, 2, 90, 60]] and image.match_iou == 0.3
+
+
+def test_the_data_folder_itself_may_be_the_data_set(tmp_path, mr):
+    touch(str(tmp_path / "image_2" / "000005.png"))
+    (tmp_path / "label_2").mkdir()
+    (tmp_path / "label_2" / "000005.txt").write_text("Pedestrian 0.00 0 0.1 1 2 3 4 1.7 0.6 0.8 1 1.5 10 0\n")
+    assert list(mr.kitti_object(str(tmp_path))) == [os.path.basename(str(tmp_path))]
+    assert mr.coco_people(str(tmp_path)) == {} and mr.kitti_tracking(str(tmp_path)) == {}

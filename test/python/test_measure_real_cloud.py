@@ -1,0 +1,147 @@
+"""measure_real_cloud on KITTI layouts written here: a 64-beam LiDAR ray-cast over a person walking
+ahead and a pole, scored by the built score_clouds. The labels say where the person is; the
+script's figures must follow them."""
+import math
+import os
+
+import numpy as np
+import pytest
+
+import measure_real_cloud as m
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+SCORE_CLOUDS = os.path.join(os.environ.get("RF_WS", os.path.join(ROOT, ".ws")), "devel", "lib", "reliability_fusion",
+                            "score_clouds")
+SENSOR_HEIGHT = 1.73  # m, KITTI's HDL-64 above the road
+
+# velodyne (x forward, y left, z up) -> camera (x right, y down, z forward); rectification: none
+TR_VELO_CAM = [0, -1, 0, 0, 0, 0, -1, 0, 1, 0, 0, 0]
+P2 = [700, 0, 600, 0, 0, 700, 180, 0, 0, 0, 1, 0]
+
+
+def person(x, y):
+    """Cylinders (x, y, radius, z0, z1) and spheres (x, y, z, radius) of a standing person, heights
+    above the ground (as the project's synthetic scenes build one)."""
+    cylinders = [(x, y - 0.1, 0.07, 0.0, 0.85), (x, y + 0.1, 0.07, 0.0, 0.85), (x, y, 0.19, 0.85, 1.45),
+                 (x, y - 0.25, 0.045, 0.9, 1.45), (x, y + 0.25, 0.045, 0.9, 1.45), (x, y, 0.06, 1.45, 1.55)]
+    return cylinders, [(x, y, 1.64, 0.11)]
+
+
+def scan(cylinders, spheres):
+    """A 64-beam scan (-24.8 to 2 degrees, 0.2-degree steps over +-60 degrees) of the ground and the
+    primitives: float32 x, y, z, intensity in the sensor's frame."""
+    elevation, azimuth = np.meshgrid(np.radians(np.linspace(-24.8, 2.0, 64)), np.radians(np.arange(-60, 60, 0.2)))
+    e, a = elevation.ravel(), azimuth.ravel()
+    hx, hy, slope = np.cos(a), np.sin(a), np.tan(e)
+    best = np.where(e < 0, SENSOR_HEIGHT / np.maximum(-slope, 1e-9), np.inf)  # horizontal distance to a hit
+    for cx, cy, r, z0, z1 in cylinders:
+        b = hx * cx + hy * cy
+        disc = b * b - (cx * cx + cy * cy - r * r)
+        t = b - np.sqrt(np.maximum(disc, 0))
+        z = SENSOR_HEIGHT + t * slope
+        hit = (disc >= 0) & (t > 0) & (z >= z0) & (z <= z1)
+        best = np.where(hit & (t < best), t, best)
+    for cx, cy, cz, r in spheres:
+        d = np.stack([np.cos(e) * hx, np.cos(e) * hy, np.sin(e)])
+        c = np.array([cx, cy, cz - SENSOR_HEIGHT])
+        b = c @ d
+        disc = b * b - (c @ c - r * r)
+        s = b - np.sqrt(np.maximum(disc, 0))
+        t = s * np.cos(e)
+        hit = (disc >= 0) & (s > 0)
+        best = np.where(hit & (t < best), t, best)
+    keep = np.isfinite(best) & (best < 60)
+    t = best[keep]
+    return np.stack([t * hx[keep], t * hy[keep], t * slope[keep], np.full(t.shape, 0.3)], 1).astype(np.float32)
+
+
+def label(x, y):
+    """A KITTI label's type ... h w l x y z ry for a pedestrian standing at velodyne (x, y)."""
+    return "Pedestrian 0.00 0 0.00 500 100 560 300 1.75 0.80 0.80 %.2f %.2f %.2f %.2f" % (
+        -y, SENSOR_HEIGHT, x, -math.pi / 2)
+
+
+def walker(k):
+    return 8.0 + 0.1 * k, 1.0
+
+
+def write_tracking(folder, frames=6, labelled=walker):
+    """A KITTI tracking sequence 0000: the person walks away 8 -> 8.5 m ahead, a 2.5 m pole stands
+    at (6, -2); labelled(k) is where frame k's label puts the person."""
+    for sub in ("velodyne/0000", "label_02", "calib"):
+        os.makedirs(os.path.join(folder, sub), exist_ok=True)
+    lines = []
+    for k in range(frames):
+        cylinders, spheres = person(*walker(k))
+        scan(cylinders + [(6.0, -2.0, 0.05, 0.0, 2.5)], spheres).tofile(
+            os.path.join(folder, "velodyne", "0000", "%06d.bin" % k))
+        lines.append("%d 1 %s" % (k, label(*labelled(k))))
+        lines.append("%d -1 DontCare -1 -1 -10 0 0 10 10 -1000 -1000 -1000 -10 -1 -1 -1" % k)
+    with open(os.path.join(folder, "label_02", "0000.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.join(folder, "calib", "0000.txt"), "w") as f:
+        f.write("P2: %s\nR_rect 1 0 0 0 1 0 0 0 1\nTr_velo_cam %s\n" % (" ".join(map(str, P2)),
+                                                                    " ".join(map(str, TR_VELO_CAM))))
+
+
+@pytest.fixture
+def score_clouds():
+    assert os.access(SCORE_CLOUDS, os.X_OK), "build the workspace first (scripts/build): %s" % SCORE_CLOUDS
+    return SCORE_CLOUDS
+
+
+def test_a_tracking_sequence_is_found_by_its_layout_and_its_person_tracked_in_every_frame(tmp_path, score_clouds):
+    data = tmp_path / "my_recordings" / "drive_0001"
+    write_tracking(str(data))
+    sets = m.data_sets(str(tmp_path / "my_recordings"))
+    assert [(os.path.basename(p), f) for p, f in sets] == [("drive_0001", m.kitti_tracking)]
+    r = m.kitti_tracking(str(data), score_clouds, 45.0, 15.0, [])
+    assert r.name == "drive_0001 (1 sequence)"
+    assert r.frames == 6
+    assert (r.found, r.people) == (6, 6)
+    assert (r.tracked_hits, r.tracked_frames) == (6, 6)
+    assert r.false_positives == 0
+    assert any(p for _, p, _ in r.scores) and any(not p for _, p, _ in r.scores)  # the person and the pole
+
+
+def test_a_frame_whose_label_is_elsewhere_counts_its_cluster_as_a_false_positive_and_its_track_as_a_miss(
+        tmp_path, score_clouds):
+    moved = lambda k: (8.0 + 0.1 * k, 4.0) if k == 3 else walker(k)
+    write_tracking(str(tmp_path), labelled=moved)
+    r = m.kitti_tracking(str(tmp_path), score_clouds, 45.0, 15.0, [])
+    assert (r.found, r.people) == (5, 6)  # the labelled person 3 m to the side is missed
+    assert r.false_positives == 1
+    assert (r.tracked_hits, r.tracked_frames) == (5, 6)
+
+
+def test_the_object_layout_scores_each_frame_alone_with_the_same_labels(tmp_path, score_clouds):
+    for sub in ("velodyne", "label_2", "calib"):
+        os.makedirs(str(tmp_path / sub))
+    for k in range(2):
+        cylinders, spheres = person(*walker(k))
+        scan(cylinders, spheres).tofile(str(tmp_path / "velodyne" / ("%06d.bin" % k)))
+        (tmp_path / "label_2" / ("%06d.txt" % k)).write_text(label(*walker(k)) + "\n")
+        (tmp_path / "calib" / ("%06d.txt" % k)).write_text(
+            "P2: %s\nR0_rect: 1 0 0 0 1 0 0 0 1\nTr_velo_to_cam: %s\n" % (" ".join(map(str, P2)),
+                                                                       " ".join(map(str, TR_VELO_CAM))))
+    assert m.data_set(str(tmp_path)) is m.kitti
+    r = m.kitti(str(tmp_path), score_clouds, 45.0, 15.0, [])
+    assert (r.frames, r.found, r.people, r.tracked_hits, r.false_positives) == (2, 2, 2, 2, 0)
+
+
+def test_both_calibration_layouts_give_the_same_transforms(tmp_path):
+    (tmp_path / "object.txt").write_text("P2: %s\nR0_rect: 1 0 0 0 1 0 0 0 1\nTr_velo_to_cam: %s\n" % (
+        " ".join(map(str, P2)), " ".join(map(str, TR_VELO_CAM))))
+    (tmp_path / "tracking.txt").write_text("P2: %s\nR_rect 1 0 0 0 1 0 0 0 1\nTr_velo_cam %s\nTr_imu_velo %s\n" % (
+        " ".join(map(str, P2)), " ".join(map(str, TR_VELO_CAM)), " ".join(["0"] * 12)))
+    R0, Tr, P = m.kitti_calib(str(tmp_path / "object.txt"))
+    R0t, Trt, Pt = m.kitti_calib(str(tmp_path / "tracking.txt"))
+    assert np.array_equal(R0, R0t) and np.array_equal(Tr, Trt) and np.array_equal(P, Pt)
+    # a point 8 m ahead and 1 m left is 8 m in front of the camera and 1 m to its left (x right)
+    assert np.allclose((R0 @ Tr @ np.array([8.0, 1.0, 0.0, 1.0]))[:3], [-1.0, 0.0, 8.0])
+
+
+def test_a_folder_of_no_known_layout_is_no_data_set(tmp_path):
+    (tmp_path / "velodyne").mkdir()
+    assert m.data_set(str(tmp_path)) is None
+    assert m.data_sets(str(tmp_path)) == []
