@@ -15,6 +15,25 @@ TRAIN_POSITIVES = [1, 2, 3, 6]
 HELD_OUT_POSITIVES = [4, 7]
 TRAIN_NEGATIVE_TOPICS = ["/left_scan", "/right_scan"]
 HELD_OUT_NEGATIVE_TOPICS = ["/rear_scan"]
+# The split's recordings by their content (the first 16 hex digits of the file's SHA-1): a bag of
+# the same name but other content is a recording the split does not know ("new").
+SPLIT_SHA1 = {"positive_1_extracted.bag": "87cd2baa61c6916f", "positive_2_extracted.bag": "06ef527a738bfbea",
+              "positive_3_extracted.bag": "f5d58a3e4a5161f0", "positive_4_extracted.bag": "53780fe179fbbddb",
+              "positive_6_extracted.bag": "17f17fd95d84449f", "positive_7_extracted.bag": "933ff366d477f06b",
+              "negative_2.bag": "c1ffa93bb4a17317"}
+
+
+def in_split(path):
+    """Is this bag one of the split's recordings (same name and content)?"""
+    import hashlib
+    want = SPLIT_SHA1.get(os.path.basename(path))
+    if want is None:
+        return False
+    h = hashlib.sha1()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()[:16] == want
 # The extraction arc of the labels (leg_tracker's extract_positive_training_clusters launch file):
 # every scan cluster within +-15 degrees and 5 m of the laser was labelled a leg.
 LABEL_FOV_DEG = 15.0

@@ -65,7 +65,9 @@ def positive_bags(data):
     return sorted(out)
 
 
-def split_of(k):
+def split_of(k, path):
+    if not le.in_split(path):
+        return "new"
     return "training" if k in le.TRAIN_POSITIVES else "held out" if k in le.HELD_OUT_POSITIVES else "new"
 
 
@@ -80,7 +82,7 @@ def positives(tool, data, out, extra, tag):
             continue
         rows = scores(tool, bag, "/training_scan", out, "pos%d_%s" % (k, tag), extra)
         good = sum(near_labelled(r, legs) for r, legs in zip(rows, labels))
-        split = split_of(k)
+        split = split_of(k, bag)
         totals.setdefault(split, [0, 0])
         totals[split][0] += good
         totals[split][1] += len(labels)
@@ -101,12 +103,11 @@ def laser_topics(bag):
 
 
 def negative_runs(data):
-    """(bag, topic, split) of every empty-room recording: negative_2.bag's topics by the split, every
-    laser topic of any other negative_N.bag as new."""
-    known = os.path.join(data, le.NEGATIVE)
+    """(bag, topic, split) of every empty-room recording: the split's negative_2.bag by its lasers,
+    every laser topic of any other negative_N.bag as new."""
     runs = []
-    for bag in sorted(glob.glob(os.path.join(os.path.dirname(known), "negative_*.bag"))):
-        if os.path.samefile(bag, known) if os.path.exists(known) else False:
+    for bag in sorted(glob.glob(os.path.join(os.path.dirname(os.path.join(data, le.NEGATIVE)), "negative_*.bag"))):
+        if le.in_split(bag):
             runs += [(bag, t, "training") for t in le.TRAIN_NEGATIVE_TOPICS]
             runs += [(bag, t, "held out") for t in le.HELD_OUT_NEGATIVE_TOPICS]
         else:

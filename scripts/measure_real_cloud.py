@@ -126,9 +126,17 @@ def kitti(path, tool, fov, range_limit, extra):
     """KITTI object layout: velodyne*/NAME.bin (HDL-64, float32 x y z i), label_2/NAME.txt, calib/NAME.txt
     (3-D boxes h w l x y z ry in the rectified camera frame -> velodyne with R0_rect, Tr_velo_to_cam).
     Frames are independent snapshots; DontCare regions and boxes of other classes are ignored when
-    a cluster falls in them; clusters outside the image are unlabelled."""
+    a cluster falls in them; clusters outside the image are unlabelled. One velodyne folder is
+    scored: velodyne/ (KITTI's own) if it holds frames, else velodyne_reduced/ (cropped to the
+    camera's view, as mmdetection3d writes it), else the first velodyne*/; a frame without its
+    label or calib file is left out."""
     result = Result(os.path.basename(path.rstrip('/')))
-    bins = sorted(glob.glob(os.path.join(path, 'velodyne*', '*.bin')))
+    folders = sorted(glob.glob(os.path.join(path, 'velodyne*')), key=lambda f: (
+        os.path.basename(f) != 'velodyne', os.path.basename(f) != 'velodyne_reduced', f))
+    folders = [f for f in folders if glob.glob(os.path.join(f, '*.bin'))]
+    bins = [b for b in sorted(glob.glob(os.path.join(folders[0], '*.bin'))) if all(
+        os.path.isfile(os.path.join(path, sub, os.path.basename(b)[:-4] + '.txt')) for sub in ('label_2', 'calib'))] \
+        if folders else []
     if not bins:
         return None
     tracks, frames = run_score_clouds(tool, bins + ['--each', '--fov-min', str(-fov), '--fov-max', str(fov)], extra)
@@ -144,8 +152,10 @@ def kitti_tracking(path, tool, fov, range_limit, extra):
     """KITTI tracking layout: velodyne/SEQ/FRAME.bin, label_02/SEQ.txt (one line per box: frame
     track_id type ... h w l x y z ry), calib/SEQ.txt (R_rect, Tr_velo_cam) and, for the camera's
     view, image_02/SEQ/FRAME.png. Each sequence is scored as one sequence (the tracker runs across
-    its frames, as on a robot); every frame is then judged as a KITTI object frame. Frames without
-    a label line are frames without a labelled object."""
+    its frames, as on a robot); every frame is then judged as a KITTI object frame, matched to its
+    label lines by the frame number of its file name. Frames without a label line are frames
+    without a labelled object; a sequence without any label line (KITTI's own have DontCare lines)
+    is not labelled and is left out."""
     sequences = []
     for folder in sorted(glob.glob(os.path.join(path, 'velodyne', '*'))):
         seq = os.path.basename(folder)
@@ -159,12 +169,14 @@ def kitti_tracking(path, tool, fov, range_limit, extra):
     result = Result('%s (%d sequence%s)' % (os.path.basename(path.rstrip('/')), len(sequences),
                                             's' if len(sequences) > 1 else ''))
     for seq, bins, labels, calib in sequences:
-        tracks, frames = run_score_clouds(tool, bins + ['--fov-min', str(-fov), '--fov-max', str(fov)], extra)
         by_frame = {}
         for line in open(labels):
             f = line.split()
             if len(f) >= 17:
                 by_frame.setdefault(int(f[0]), []).append(f[2:])
+        if not by_frame:
+            continue
+        tracks, frames = run_score_clouds(tool, bins + ['--fov-min', str(-fov), '--fov-max', str(fov)], extra)
         calibration = kitti_calib(calib)
         for b, clusters in zip(bins, frames):
             name = os.path.splitext(os.path.basename(b))[0]
@@ -354,30 +366,36 @@ def pcl_no_people(path, tool, fov, range_limit, extra):
 
 
 def data_set(path):
-    """The data-set function for a folder, from its layout (any folder name), or None."""
+    """The data-set functions for a folder, from its layout (any folder name; PCL's desk clouds by
+    their folder's name): KITTI's object and tracking layouts may share a folder."""
     has = lambda *names: all(glob.glob(os.path.join(path, n)) for n in names)
-    if has('label_02', 'velodyne', 'calib'):
-        return kitti_tracking
+    out = []
     if has('label_2', 'velodyne*', 'calib'):
-        return kitti
+        out.append(kitti)
+    if has('label_02', 'velodyne', 'calib'):
+        out.append(kitti_tracking)
     if has('annotations_from_pkl.json', '*LIDAR_TOP*.pcd.bin'):
-        return nuscenes
+        out.append(nuscenes)
     if has('all_five_with_points.bag'):
-        return tue
+        out.append(tue)
     if has('five_people.pcd'):
-        return pcl_five_people
+        out.append(pcl_five_people)
     if os.path.basename(path.rstrip('/')) == 'pcl_no_people' and has('*.pcd'):
-        return pcl_no_people
-    return None
+        out.append(pcl_no_people)
+    return out
 
 
 def data_sets(folder):
-    """(path, function) for the folder itself, if it is a data set, else for each of its subfolders."""
+    """(path, function) of every data set at or below the folder, found by layout; a data set's own
+    subfolders are not searched again."""
     own = data_set(folder)
     if own:
-        return [(folder, own)]
-    subfolders = sorted(d for d in glob.glob(os.path.join(folder, '*')) if os.path.isdir(d))
-    return [(d, data_set(d)) for d in subfolders if data_set(d)]
+        return [(folder, f) for f in own]
+    out = []
+    for d in sorted(glob.glob(os.path.join(folder, '*'))):
+        if os.path.isdir(d) and not os.path.basename(d).startswith('.'):
+            out += data_sets(d)
+    return out
 
 
 def reliability_table(scores):

@@ -75,6 +75,8 @@ void CloudScorerParameters::validate() const
   if (!(match_score >= 0.0f && match_score <= 1.0f))
     throw std::invalid_argument(parameterError("match_score", match_score, "in [0, 1]"));
   positive("gate", gate);
+  if (!(start_gate >= gate && start_gate <= 10.0f))
+    throw std::invalid_argument(parameterError("start_gate", start_gate, "in [gate, 10] m"));
   if (switch_clouds < 1)
     throw std::invalid_argument(parameterError("switch_clouds", std::to_string(switch_clouds), "an integer >= 1"));
   if (!(switch_margin >= 0.0f) || !std::isfinite(switch_margin))
@@ -104,7 +106,8 @@ CloudParameterFields cloudParameterFields(CloudScorerParameters& p)
                 { "weight_torso", &p.weight_torso }, { "torso_min", &p.torso_min }, { "visible_min", &p.visible_min },
                 { "fov_min_deg", &p.fov_min_deg }, { "fov_max_deg", &p.fov_max_deg },
                 { "calibration_offset", &p.calibration_offset }, { "calibration_slope", &p.calibration_slope },
-                { "start_score", &p.start_score }, { "gate", &p.gate }, { "match_score", &p.match_score },
+                { "start_score", &p.start_score }, { "gate", &p.gate }, { "start_gate", &p.start_gate },
+                { "match_score", &p.match_score },
                 { "switch_margin", &p.switch_margin } };
   f.integers = { { "ground_sample", &p.ground_sample }, { "min_cluster_points", &p.min_cluster_points },
                  { "max_cluster_points", &p.max_cluster_points }, { "lost_clouds", &p.lost_clouds },

@@ -10,6 +10,7 @@ void CloudTracker::reset()
   has_track_ = false;
   missed_ = 0;
   challenged_ = 0;
+  sightings_ = 0;
   velocity_.setZero();
 }
 
@@ -53,7 +54,9 @@ int CloudTracker::continueTrack(const std::vector<ClusterScore>& clusters, const
                                 const GroundFrame& ground)
 {
   const Eigen::Vector3f prediction = position_ + velocity_;
-  float best = p_.gate;
+  // seen once: the velocity (the person's and the sensor's own motion) is not known yet
+  const bool first_step = sightings_ < 2;
+  float best = first_step ? p_.start_gate * static_cast<float>(1 + missed_) : p_.gate;
   int chosen = -1;
   for (std::size_t i = 0; i < clusters.size(); ++i)
   {
@@ -70,9 +73,11 @@ int CloudTracker::continueTrack(const std::vector<ClusterScore>& clusters, const
   if (chosen >= 0)
   {
     const Eigen::Vector3f now = to_work * clusters[static_cast<std::size_t>(chosen)].centroid;
-    velocity_ = 0.5f * (now - position_) + 0.5f * velocity_;
+    velocity_ = first_step ? Eigen::Vector3f((now - position_) / static_cast<float>(1 + missed_))
+                           : Eigen::Vector3f(0.5f * (now - position_) + 0.5f * velocity_);
     position_ = now;
     missed_ = 0;
+    ++sightings_;
   }
   else
   {
@@ -103,6 +108,7 @@ int CloudTracker::startTrack(const std::vector<ClusterScore>& clusters, const Ei
     position_ = to_work * clusters[static_cast<std::size_t>(chosen)].centroid;
     velocity_.setZero();
     missed_ = 0;
+    sightings_ = 1;
   }
   return chosen;
 }

@@ -87,7 +87,7 @@ std::map<std::string, float*> floatOptions(CloudScorerParameters& p)
            { "extent-max", &p.extent_max }, { "soft", &p.soft }, { "density-reference", &p.density_reference },
            { "support-points", &p.support_points }, { "fov-min", &p.fov_min_deg }, { "fov-max", &p.fov_max_deg },
            { "fov-min-deg", &p.fov_min_deg }, { "fov-max-deg", &p.fov_max_deg }, { "start-score", &p.start_score },
-           { "gate", &p.gate }, { "match-score", &p.match_score }, { "weight-top", &p.weight_top },
+           { "gate", &p.gate }, { "start-gate", &p.start_gate }, { "match-score", &p.match_score }, { "weight-top", &p.weight_top },
            { "weight-bottom", &p.weight_bottom }, { "weight-width", &p.weight_width },
            { "weight-extent", &p.weight_extent }, { "weight-density", &p.weight_density },
            { "weight-coverage", &p.weight_coverage }, { "weight-head", &p.weight_head },

@@ -92,3 +92,41 @@ def test_the_data_folder_itself_may_be_the_data_set(tmp_path, mr):
     (tmp_path / "label_2" / "000005.txt").write_text("Pedestrian 0.00 0 0.1 1 2 3 4 1.7 0.6 0.8 1 1.5 10 0\n")
     assert list(mr.kitti_object(str(tmp_path))) == [os.path.basename(str(tmp_path))]
     assert mr.coco_people(str(tmp_path)) == {} and mr.kitti_tracking(str(tmp_path)) == {}
+
+
+def test_coco_files_without_person_boxes_are_skipped_and_an_image_is_scored_once(tmp_path, mr):
+    folder = tmp_path / "coco"
+    touch(str(folder / "a.jpg"))
+    images = [{"id": 1, "file_name": "a.jpg"}]
+    person = {"images": images, "categories": [{"id": 1, "name": "person"}],
+              "annotations": [{"image_id": 1, "category_id": 1, "bbox": [0, 0, 10, 40]}]}
+    (folder / "captions.json").write_text(json.dumps({"images": images, "annotations": [
+        {"image_id": 1, "id": 5, "caption": "a man on a bench"}]}))
+    (folder / "cars.json").write_text(json.dumps({"images": images, "categories": [{"id": 1, "name": "car"}],
+                                                  "annotations": [{"image_id": 1, "category_id": 1,
+                                                                   "bbox": [0, 0, 10, 10]}]}))
+    (folder / "instances.json").write_text(json.dumps(person))
+    (folder / "person_keypoints.json").write_text(json.dumps(person))  # the same people again
+    sets = mr.coco_people(str(tmp_path))
+    assert list(sets) == ["coco"]
+    (image,) = sets["coco"]
+    assert image.people == [[0, 0, 10, 40]]
+
+
+def test_a_kitti_folder_s_own_subfolders_are_not_data_sets_of_their_own(tmp_path, mr):
+    kitti = tmp_path / "kitti"
+    touch(str(kitti / "image_2" / "000001.png"))
+    (kitti / "label_2").mkdir()
+    (kitti / "label_2" / "000001.txt").write_text("Pedestrian 0.00 0 0.1 1 2 3 4 1.7 0.6 0.8 1 1.5 10 0\n")
+    inner = kitti / "image_2" / "backup"  # a KITTI layout inside it: part of it
+    touch(str(inner / "image_2" / "000001.png"))
+    (inner / "label_2").mkdir()
+    (inner / "label_2" / "000001.txt").write_text("Pedestrian 0.00 0 0.1 1 2 3 4 1.7 0.6 0.8 1 1.5 10 0\n")
+    assert list(mr.kitti_object(str(tmp_path))) == ["kitti"]
+
+
+def test_a_tracking_sequence_without_label_lines_is_not_labelled(tmp_path, mr):
+    touch(str(tmp_path / "image_02" / "0001" / "000000.png"))
+    (tmp_path / "label_02").mkdir()
+    (tmp_path / "label_02" / "0001.txt").write_text("")
+    assert mr.kitti_tracking(str(tmp_path)) == {}

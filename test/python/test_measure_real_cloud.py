@@ -62,21 +62,32 @@ def label(x, y):
 
 
 def walker(k):
-    return 8.0 + 0.1 * k, 1.0
+    """The person the car drives towards: 1 m nearer per frame (10 m/s at 10 Hz), from 12 m."""
+    return 12.0 - k, 1.0
 
 
-def write_tracking(folder, frames=6, labelled=walker):
-    """A KITTI tracking sequence 0000: the person walks away 8 -> 8.5 m ahead, a 2.5 m pole stands
-    at (6, -2); labelled(k) is where frame k's label puts the person."""
+def frame_number(k):
+    """Frames are numbered from 10, with frame 13 missing: labels must follow the file's number."""
+    return 10 + k + (k >= 3)
+
+
+def write_tracking(folder, frames=6, labelled=walker, others=lambda k: []):
+    """A KITTI tracking sequence 0000: the person (walker) and a 2.5 m pole at (6, -2) seen from a
+    car driving towards them; labelled(k) is where frame k's label puts the person; others(k):
+    more (x, y, type) people-shaped things in frame k, labelled with their type."""
     for sub in ("velodyne/0000", "label_02", "calib"):
         os.makedirs(os.path.join(folder, sub), exist_ok=True)
     lines = []
     for k in range(frames):
         cylinders, spheres = person(*walker(k))
-        scan(cylinders + [(6.0, -2.0, 0.05, 0.0, 2.5)], spheres).tofile(
-            os.path.join(folder, "velodyne", "0000", "%06d.bin" % k))
-        lines.append("%d 1 %s" % (k, label(*labelled(k))))
-        lines.append("%d -1 DontCare -1 -1 -10 0 0 10 10 -1000 -1000 -1000 -10 -1 -1 -1" % k)
+        for x, y, _ in others(k):
+            c, sp = person(x, y)
+            cylinders, spheres = cylinders + c, spheres + sp
+        scan(cylinders + [(6.0 - k, -2.0, 0.05, 0.0, 2.5)], spheres).tofile(
+            os.path.join(folder, "velodyne", "0000", "%06d.bin" % frame_number(k)))
+        lines.append("%d 1 %s" % (frame_number(k), label(*labelled(k))))
+        lines += ["%d 2 %s%s" % (frame_number(k), kind, label(x, y)[len("Pedestrian"):]) for x, y, kind in others(k)]
+        lines.append("%d -1 DontCare -1 -1 -10 0 0 10 10 -1000 -1000 -1000 -10 -1 -1 -1" % frame_number(k))
     with open(os.path.join(folder, "label_02", "0000.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")
     with open(os.path.join(folder, "calib", "0000.txt"), "w") as f:
@@ -106,7 +117,7 @@ def test_a_tracking_sequence_is_found_by_its_layout_and_its_person_tracked_in_ev
 
 def test_a_frame_whose_label_is_elsewhere_counts_its_cluster_as_a_false_positive_and_its_track_as_a_miss(
         tmp_path, score_clouds):
-    moved = lambda k: (8.0 + 0.1 * k, 4.0) if k == 3 else walker(k)
+    moved = lambda k: (walker(k)[0], 4.0) if k == 3 else walker(k)
     write_tracking(str(tmp_path), labelled=moved)
     r = m.kitti_tracking(str(tmp_path), score_clouds, 45.0, 15.0, [])
     assert (r.found, r.people) == (5, 6)  # the labelled person 3 m to the side is missed
@@ -118,13 +129,13 @@ def test_the_object_layout_scores_each_frame_alone_with_the_same_labels(tmp_path
     for sub in ("velodyne", "label_2", "calib"):
         os.makedirs(str(tmp_path / sub))
     for k in range(2):
-        cylinders, spheres = person(*walker(k))
+        cylinders, spheres = person(*walker(k))  # two snapshots, each alone
         scan(cylinders, spheres).tofile(str(tmp_path / "velodyne" / ("%06d.bin" % k)))
         (tmp_path / "label_2" / ("%06d.txt" % k)).write_text(label(*walker(k)) + "\n")
         (tmp_path / "calib" / ("%06d.txt" % k)).write_text(
             "P2: %s\nR0_rect: 1 0 0 0 1 0 0 0 1\nTr_velo_to_cam: %s\n" % (" ".join(map(str, P2)),
                                                                        " ".join(map(str, TR_VELO_CAM))))
-    assert m.data_set(str(tmp_path)) is m.kitti
+    assert m.data_set(str(tmp_path)) == [m.kitti]
     r = m.kitti(str(tmp_path), score_clouds, 45.0, 15.0, [])
     assert (r.frames, r.found, r.people, r.tracked_hits, r.false_positives) == (2, 2, 2, 2, 0)
 
@@ -143,5 +154,49 @@ def test_both_calibration_layouts_give_the_same_transforms(tmp_path):
 
 def test_a_folder_of_no_known_layout_is_no_data_set(tmp_path):
     (tmp_path / "velodyne").mkdir()
-    assert m.data_set(str(tmp_path)) is None
+    assert m.data_set(str(tmp_path)) == []
     assert m.data_sets(str(tmp_path)) == []
+
+
+def test_data_sets_are_found_at_any_depth_and_not_searched_inside(tmp_path):
+    for sub in ("velodyne/0000", "label_02", "calib"):
+        os.makedirs(str(tmp_path / "robot" / "2026-12" / "seq" / sub))
+    for sub in ("velodyne", "label_2", "calib"):
+        os.makedirs(str(tmp_path / "robot" / "frames" / sub))
+    for sub in ("velodyne", "label_2", "calib"):  # inside a data set: part of it, not a data set of its own
+        os.makedirs(str(tmp_path / "robot" / "frames" / "copy" / sub))
+    found = [(os.path.relpath(p, str(tmp_path)), f) for p, f in m.data_sets(str(tmp_path))]
+    assert found == [("robot/2026-12/seq", m.kitti_tracking), ("robot/frames", m.kitti)]
+
+
+def test_a_sequence_runs_the_tracker_across_its_frames(tmp_path, score_clouds):
+    # from frame 3 on, a person-shaped thing labelled Misc (not a person) stands nearer, at 5 m: the
+    # track on the person is given up for it only after switch_clouds (3) clouds in a row, so the
+    # tracked cluster is the person in frames 0-4 and the Misc thing in 5-6; frames scored alone
+    # would take the nearer thing at once (frames 3-6)
+    write_tracking(str(tmp_path), frames=7, others=lambda k: [(5.0, -1.0, "Misc")] if k >= 3 else [])
+    r = m.kitti_tracking(str(tmp_path), score_clouds, 45.0, 15.0, [])
+    assert (r.tracked_hits, r.tracked_frames) == (5, 7)
+    assert (r.found, r.people) == (7, 7) and r.false_positives == 0  # the Misc thing is no false positive
+
+
+def test_a_sequence_without_any_label_line_is_not_labelled(tmp_path, score_clouds):
+    write_tracking(str(tmp_path))
+    (tmp_path / "label_02" / "0000.txt").write_text("")
+    assert m.kitti_tracking(str(tmp_path), score_clouds, 45.0, 15.0, []).frames == 0
+
+
+def test_object_and_tracking_layouts_may_share_a_folder_and_one_velodyne_folder_is_scored(tmp_path, score_clouds):
+    write_tracking(str(tmp_path), frames=2)
+    for sub in ("velodyne", "velodyne_reduced", "label_2", "calib"):
+        os.makedirs(str(tmp_path / sub), exist_ok=True)
+    cylinders, spheres = person(*walker(0))
+    for sub in ("velodyne", "velodyne_reduced"):
+        scan(cylinders, spheres).tofile(str(tmp_path / sub / "000001.bin"))
+    scan(cylinders, spheres).tofile(str(tmp_path / "velodyne" / "000002.bin"))  # no label: left out
+    (tmp_path / "label_2" / "000001.txt").write_text(label(*walker(0)) + "\n")
+    (tmp_path / "calib" / "000001.txt").write_text("P2: %s\nR0_rect: 1 0 0 0 1 0 0 0 1\nTr_velo_to_cam: %s\n" % (
+        " ".join(map(str, P2)), " ".join(map(str, TR_VELO_CAM))))
+    assert [f for _, f in m.data_sets(str(tmp_path))] == [m.kitti, m.kitti_tracking]
+    r = m.kitti(str(tmp_path), score_clouds, 45.0, 15.0, [])
+    assert (r.frames, r.found, r.people) == (1, 1, 1)

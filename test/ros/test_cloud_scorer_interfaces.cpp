@@ -240,7 +240,8 @@ TEST(CloudScorerInterfaces, BadParametersRefuseToLoad)
     { "voxel_size", XmlRpc::XmlRpcValue(-1.0) },
     { "ground_method", XmlRpc::XmlRpcValue(std::string("magic")) },
     { "up_axis", XmlRpc::XmlRpcValue(std::string("x")) },
-    { "lost_clouds", XmlRpc::XmlRpcValue(-2) } };
+    { "lost_clouds", XmlRpc::XmlRpcValue(-2) },
+    { "start_gate", XmlRpc::XmlRpcValue(0.1) } };
   int k = 0;
   for (const auto& c : cases)
   {

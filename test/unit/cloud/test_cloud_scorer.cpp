@@ -267,6 +267,9 @@ TEST(CloudScorer, ParametersAreValidated)
   expectError([](CloudScorerParameters& p) { p.cluster_tolerance = 0; }, "cluster_tolerance");
   expectError([](CloudScorerParameters& p) { p.fov_min_deg = 100; p.fov_max_deg = 50; }, "fov_min_deg");
   expectError([](CloudScorerParameters& p) { p.lost_clouds = -1; }, "lost_clouds");
+  expectError([](CloudScorerParameters& p) { p.start_gate = 0.5f; }, "start_gate");  // below gate (0.8)
+  expectError([](CloudScorerParameters& p) { p.start_gate = 11.0f; }, "start_gate");
+  expectError([](CloudScorerParameters& p) { p.start_gate = std::numeric_limits<float>::quiet_NaN(); }, "start_gate");
   expectError([](CloudScorerParameters& p) { p.ground_sample = 5; }, "ground_sample");
   expectError([](CloudScorerParameters& p) { p.ground_fallback_percentile = 80; }, "ground_fallback_percentile");
   EXPECT_NO_THROW(CloudScorer ok{ CloudScorerParameters() });
@@ -380,5 +383,29 @@ TEST(CloudScorer, HeightsFollowASlopedStreet)
   if (d)
   {
     EXPECT_GT(d->top, 2.2f);
+  }
+}
+
+TEST(CloudScorer, TheTrackStaysOnAPedestrianWhileTheSensorDrivesPastAt10MetresPerSecond)
+{
+  // a street: the LiDAR on a car driving 1 m per cloud (10 m/s at 10 Hz) past a pedestrian at the
+  // kerb, with posts along it; the scene is scanned from the car's position each cloud
+  CloudScorer scorer{ CloudScorerParameters() };
+  std::uint32_t id = 0;
+  for (int k = 0; k < 14; ++k)
+  {
+    SyntheticScene s;
+    s.addPerson(22.0f, 3.0f);
+    for (float x = 6.0f; x < 40.0f; x += 8.0f)
+      s.addPole(x, 4.5f, 3.0f, 0.06f);
+    const Eigen::Vector3f sensor(static_cast<float>(k), 0.0f, 1.7f);
+    std::vector<Eigen::Vector3f> cloud = scan(s, LidarModel(), static_cast<unsigned>(k + 1), sensor);
+    const CloudScore r = scorer.process(cloud);  // in the sensor's frame, which moves with the car
+    ASSERT_TRUE(r.detected) << "cloud " << k;
+    if (k == 0)
+      id = r.track_id;
+    EXPECT_EQ(r.track_id, id) << "cloud " << k;
+    EXPECT_NEAR(r.position.x(), 22.0f - static_cast<float>(k), 0.3f) << "cloud " << k;
+    EXPECT_NEAR(r.position.y(), 3.0f, 0.3f) << "cloud " << k;
   }
 }

@@ -84,3 +84,37 @@ TEST(CloudTracker, AWeakOrCoastingTrackIsGivenUpForAPersonInView)
   EXPECT_EQ(u.update({ cluster(4, 0, 0.7f) }, kIdentity, kGround), 0);
   EXPECT_EQ(u.id(), id);
 }
+
+TEST(CloudTracker, APersonTheSensorDrivesPastAt1MetrePerCloudIsKeptFromTheSecondCloudOn)
+{
+  // a car at 10 m/s, a LiDAR at 10 Hz: a pedestrian standing at the kerb comes 1 m nearer per cloud,
+  // beyond `gate` on the second cloud (the velocity is not known yet), then predicted
+  CloudScorerParameters p;
+  CloudTracker t(p);
+  ASSERT_LT(p.gate, 1.0f);
+  std::uint32_t id = 0;
+  for (int k = 0; k < 16; ++k)
+  {
+    const float x = 24.0f - static_cast<float>(k);
+    const std::vector<ClusterScore> c = { cluster(18.0f - static_cast<float>(k), -4.0f, 0.3f),  // a post
+                                          cluster(x, 3.0f, 0.9f) };
+    EXPECT_EQ(t.update(c, kIdentity, kGround), 1) << "cloud " << k;
+    if (k == 0)
+      id = t.id();
+    EXPECT_EQ(t.id(), id) << "cloud " << k;
+  }
+}
+
+TEST(CloudTracker, TheStartGateGrowsWhileTheSecondSightingIsMissed)
+{
+  CloudScorerParameters p;
+  CloudTracker t(p);
+  EXPECT_EQ(t.update({ cluster(20, 2, 0.9f) }, kIdentity, kGround), 0);
+  const std::uint32_t id = t.id();
+  EXPECT_EQ(t.update({}, kIdentity, kGround), -1);  // not seen: 2 clouds later it is 2.4 m nearer
+  EXPECT_EQ(t.update({ cluster(17.6f, 2, 0.9f) }, kIdentity, kGround), 0);
+  EXPECT_EQ(t.id(), id);
+  // the velocity is 1.2 m per cloud: predicted, and kept within `gate`
+  EXPECT_EQ(t.update({ cluster(16.4f, 2, 0.9f), cluster(17.6f, 2.9f, 0.9f) }, kIdentity, kGround), 0);
+  EXPECT_EQ(t.id(), id);
+}
