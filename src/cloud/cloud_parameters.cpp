@@ -75,8 +75,8 @@ void CloudScorerParameters::validate() const
   if (!(match_score >= 0.0f && match_score <= 1.0f))
     throw std::invalid_argument(parameterError("match_score", match_score, "in [0, 1]"));
   positive("gate", gate);
-  if (!(start_gate >= gate && start_gate <= 10.0f))
-    throw std::invalid_argument(parameterError("start_gate", start_gate, "in [gate, 10] m"));
+  if (!(start_gate >= 0.0f && start_gate <= 10.0f))
+    throw std::invalid_argument(parameterError("start_gate", start_gate, "in [0, 10] m (below gate: gate)"));
   if (switch_clouds < 1)
     throw std::invalid_argument(parameterError("switch_clouds", std::to_string(switch_clouds), "an integer >= 1"));
   if (!(switch_margin >= 0.0f) || !std::isfinite(switch_margin))

@@ -1,5 +1,6 @@
 #include "reliability_fusion/cloud/cloud_tracker.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace reliability_fusion
@@ -54,9 +55,12 @@ int CloudTracker::continueTrack(const std::vector<ClusterScore>& clusters, const
                                 const GroundFrame& ground)
 {
   const Eigen::Vector3f prediction = position_ + velocity_;
-  // seen once: the velocity (the person's and the sensor's own motion) is not known yet
+  // seen once: the velocity (the person's and the sensor's own motion) is not known yet, so the
+  // second sighting may be farther (start_gate, growing once if that cloud missed it), but beyond
+  // `gate` only a cluster likely to be a person (start_score) is taken for it
   const bool first_step = sightings_ < 2;
-  float best = first_step ? p_.start_gate * static_cast<float>(1 + missed_) : p_.gate;
+  const float wide = std::max(p_.start_gate, p_.gate) * static_cast<float>(std::min(1 + missed_, 2));
+  float best = first_step ? wide : p_.gate;
   int chosen = -1;
   for (std::size_t i = 0; i < clusters.size(); ++i)
   {
@@ -64,6 +68,8 @@ int CloudTracker::continueTrack(const std::vector<ClusterScore>& clusters, const
       continue;
     const Eigen::Vector3f d = Eigen::Vector3f(to_work * clusters[i].centroid) - prediction;
     const float distance = std::hypot(ground.forward.dot(d), ground.left.dot(d));
+    if (distance > p_.gate && clusters[i].score < p_.start_score)
+      continue;
     if (distance <= best)
     {
       best = distance;
@@ -77,7 +83,7 @@ int CloudTracker::continueTrack(const std::vector<ClusterScore>& clusters, const
                            : Eigen::Vector3f(0.5f * (now - position_) + 0.5f * velocity_);
     position_ = now;
     missed_ = 0;
-    ++sightings_;
+    sightings_ = 2;
   }
   else
   {

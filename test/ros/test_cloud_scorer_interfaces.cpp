@@ -241,7 +241,7 @@ TEST(CloudScorerInterfaces, BadParametersRefuseToLoad)
     { "ground_method", XmlRpc::XmlRpcValue(std::string("magic")) },
     { "up_axis", XmlRpc::XmlRpcValue(std::string("x")) },
     { "lost_clouds", XmlRpc::XmlRpcValue(-2) },
-    { "start_gate", XmlRpc::XmlRpcValue(0.1) } };
+    { "start_gate", XmlRpc::XmlRpcValue(-1.0) } };
   int k = 0;
   for (const auto& c : cases)
   {

@@ -80,10 +80,11 @@ struct CloudScorerParameters
   // tracking
   float start_score = 0.6f;         ///< least (calibrated) score that starts a track: more likely a person than not
   float gate = 0.8f;                ///< m: largest distance between prediction and cluster
-  /// m: the gate for a track's second sighting, while its velocity is unknown (times 1 + the clouds
-  /// it was not seen): the relative motion of sensor and person in one cloud, e.g. a car driving at
-  /// 10 m/s past a pedestrian moves it 1 m per cloud at 10 Hz. From then on the constant-velocity
-  /// prediction (which carries the sensor's own motion too) and `gate` take over.
+  /// m: the gate for a track's second sighting, while its velocity is unknown (doubled if the next
+  /// cloud missed it; at least `gate`): the relative motion of sensor and person in one cloud, e.g.
+  /// a car driving at 10 m/s past a pedestrian moves it 1 m per cloud at 10 Hz. Beyond `gate` only
+  /// a cluster scoring >= start_score is taken. From then on the constant-velocity prediction (which
+  /// carries the sensor's own motion too) and `gate` take over.
   float start_gate = 2.0f;
   int lost_clouds = 5;              ///< clouds without a match before the track is dropped
   float match_score = 0.2f;         ///< least score of a cluster that continues the track

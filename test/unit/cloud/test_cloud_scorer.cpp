@@ -267,7 +267,7 @@ TEST(CloudScorer, ParametersAreValidated)
   expectError([](CloudScorerParameters& p) { p.cluster_tolerance = 0; }, "cluster_tolerance");
   expectError([](CloudScorerParameters& p) { p.fov_min_deg = 100; p.fov_max_deg = 50; }, "fov_min_deg");
   expectError([](CloudScorerParameters& p) { p.lost_clouds = -1; }, "lost_clouds");
-  expectError([](CloudScorerParameters& p) { p.start_gate = 0.5f; }, "start_gate");  // below gate (0.8)
+  expectError([](CloudScorerParameters& p) { p.start_gate = -0.1f; }, "start_gate");
   expectError([](CloudScorerParameters& p) { p.start_gate = 11.0f; }, "start_gate");
   expectError([](CloudScorerParameters& p) { p.start_gate = std::numeric_limits<float>::quiet_NaN(); }, "start_gate");
   expectError([](CloudScorerParameters& p) { p.ground_sample = 5; }, "ground_sample");

@@ -88,7 +88,8 @@ TEST(CloudTracker, AWeakOrCoastingTrackIsGivenUpForAPersonInView)
 TEST(CloudTracker, APersonTheSensorDrivesPastAt1MetrePerCloudIsKeptFromTheSecondCloudOn)
 {
   // a car at 10 m/s, a LiDAR at 10 Hz: a pedestrian standing at the kerb comes 1 m nearer per cloud,
-  // beyond `gate` on the second cloud (the velocity is not known yet), then predicted
+  // beyond `gate` on the second cloud (the velocity is not known yet), then predicted; a
+  // person-shaped post 1.5 m beside them and a weak one 2.2 m before them are never taken
   CloudScorerParameters p;
   CloudTracker t(p);
   ASSERT_LT(p.gate, 1.0f);
@@ -96,8 +97,8 @@ TEST(CloudTracker, APersonTheSensorDrivesPastAt1MetrePerCloudIsKeptFromTheSecond
   for (int k = 0; k < 16; ++k)
   {
     const float x = 24.0f - static_cast<float>(k);
-    const std::vector<ClusterScore> c = { cluster(18.0f - static_cast<float>(k), -4.0f, 0.3f),  // a post
-                                          cluster(x, 3.0f, 0.9f) };
+    const std::vector<ClusterScore> c = { cluster(x, 4.5f, 0.65f), cluster(x, 3.0f, 0.9f),
+                                          cluster(x - 2.2f, 3.0f, 0.3f) };
     EXPECT_EQ(t.update(c, kIdentity, kGround), 1) << "cloud " << k;
     if (k == 0)
       id = t.id();
@@ -105,16 +106,38 @@ TEST(CloudTracker, APersonTheSensorDrivesPastAt1MetrePerCloudIsKeptFromTheSecond
   }
 }
 
-TEST(CloudTracker, TheStartGateGrowsWhileTheSecondSightingIsMissed)
+TEST(CloudTracker, TheSecondSightingGivesTheWholeStepAsTheVelocity)
+{
+  // 1.8 m per cloud (a car at 18 m/s): half the step as the velocity would predict 0.9 m short
+  CloudTracker t{ CloudScorerParameters() };
+  EXPECT_EQ(t.update({ cluster(30, 2, 0.9f) }, kIdentity, kGround), 0);
+  const std::uint32_t id = t.id();
+  for (int k = 1; k < 8; ++k)
+  {
+    EXPECT_EQ(t.update({ cluster(30.0f - 1.8f * static_cast<float>(k), 2, 0.9f) }, kIdentity, kGround), 0)
+        << "cloud " << k;
+    EXPECT_EQ(t.id(), id);
+  }
+}
+
+TEST(CloudTracker, BeyondTheGateOnlyALikelyPersonIsTakenForTheSecondSighting)
 {
   CloudScorerParameters p;
   CloudTracker t(p);
   EXPECT_EQ(t.update({ cluster(20, 2, 0.9f) }, kIdentity, kGround), 0);
   const std::uint32_t id = t.id();
-  EXPECT_EQ(t.update({}, kIdentity, kGround), -1);  // not seen: 2 clouds later it is 2.4 m nearer
-  EXPECT_EQ(t.update({ cluster(17.6f, 2, 0.9f) }, kIdentity, kGround), 0);
+  // the person is not seen in the next cloud; a post (0.3 < start_score) stands 1.2 m away: not them
+  EXPECT_EQ(t.update({ cluster(18.8f, 2, 0.3f) }, kIdentity, kGround), -1);
   EXPECT_EQ(t.id(), id);
-  // the velocity is 1.2 m per cloud: predicted, and kept within `gate`
+  // two clouds on, 2.4 m nearer: within twice start_gate, taken, and the step per cloud is 1.2 m
+  EXPECT_EQ(t.update({ cluster(17.6f, 2, 0.9f), cluster(18.8f, 2, 0.3f) }, kIdentity, kGround), 0);
+  EXPECT_EQ(t.id(), id);
   EXPECT_EQ(t.update({ cluster(16.4f, 2, 0.9f), cluster(17.6f, 2.9f, 0.9f) }, kIdentity, kGround), 0);
   EXPECT_EQ(t.id(), id);
+  // the gate grows once only: a track missed for two clouds is not taken 3 x start_gate away
+  CloudTracker u(p);
+  EXPECT_EQ(u.update({ cluster(20, 2, 0.9f) }, kIdentity, kGround), 0);
+  EXPECT_EQ(u.update({}, kIdentity, kGround), -1);
+  EXPECT_EQ(u.update({}, kIdentity, kGround), -1);
+  EXPECT_EQ(u.update({ cluster(14.5f, 2, 0.9f) }, kIdentity, kGround), -1);
 }
