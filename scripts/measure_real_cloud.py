@@ -185,6 +185,90 @@ def kitti_tracking(path, tool, fov, range_limit, extra):
     return result
 
 
+def kitti_raw_tracklets(xml_path):
+    """{frame: [box]} from a KITTI raw tracklet_labels.xml: every tracklet's pose at each frame it
+    spans (first_frame + k), boxes in the velodyne frame (tx, ty, tz the bottom centre, rz the yaw)."""
+    import xml.etree.ElementTree as ET
+    frames = {}
+    root = ET.parse(xml_path).getroot()
+    tracklets = root.find('tracklets') if root.tag != 'tracklets' else root
+    for item in tracklets.findall('item'):
+        cls = item.findtext('objectType', '').strip()
+        h, w, l = (float(item.findtext(k, '0')) for k in ('h', 'w', 'l'))
+        first = int(item.findtext('first_frame', '0'))
+        poses = item.find('poses')
+        for k, pose in enumerate(poses.findall('item') if poses is not None else []):
+            tx, ty, tz, rz = (float(pose.findtext(n, '0')) for n in ('tx', 'ty', 'tz', 'rz'))
+            frames.setdefault(first + k, []).append(dict(
+                cls=cls, x=tx, y=ty, z=tz + h / 2, l=l, w=w, h=h, yaw=rz, range=math.hypot(tx, ty),
+                azimuth=math.degrees(math.atan2(ty, tx)), truncation=int(float(pose.findtext('truncation', '0')))))
+    return frames
+
+
+def kitti_raw_calib(drive):
+    """(R0, Tr, P2) from the date folder's calib_cam_to_cam.txt (R_rect_00, P_rect_02) and
+    calib_velo_to_cam.txt (R, T), beside the drive folder; None when they are not there."""
+    date = os.path.dirname(os.path.abspath(drive))
+    c = {}
+    for name in ('calib_cam_to_cam.txt', 'calib_velo_to_cam.txt'):
+        path = os.path.join(date, name)
+        if not os.path.isfile(path):
+            return None
+        for line in open(path):
+            if ':' in line:
+                k, v = line.split(':', 1)
+                try:
+                    c[k.strip()] = np.array([float(x) for x in v.split()])
+                except ValueError:
+                    pass  # calib_time: a date
+    if not all(k in c for k in ('R_rect_00', 'P_rect_02', 'R', 'T')):
+        return None
+    R0 = np.eye(4)
+    R0[:3, :3] = c['R_rect_00'].reshape(3, 3)
+    Tr = np.eye(4)
+    Tr[:3, :3] = c['R'].reshape(3, 3)
+    Tr[:3, 3] = c['T']
+    return R0, Tr, c['P_rect_02'].reshape(3, 4)
+
+
+PEOPLE_TRACKLETS = ('Pedestrian', 'Person (sitting)', 'Person_sitting', 'Cyclist')
+
+
+def kitti_raw(path, tool, fov, range_limit, extra):
+    """KITTI raw drive: velodyne_points/data/FRAME.bin, tracklet_labels.xml (the labelled objects in
+    the camera's view, in the velodyne frame) and, for the camera's view, the date folder's
+    calibration and image_02/data/. Scored as one sequence (the tracker runs across the frames).
+    Clusters outside the camera's image are unlabelled (without the calibration: outside the field
+    of view); Misc boxes are ignored."""
+    bins = sorted(glob.glob(os.path.join(path, 'velodyne_points', 'data', '*.bin')))
+    xml_path = os.path.join(path, 'tracklet_labels.xml')
+    if not bins or not os.path.isfile(xml_path):
+        return None
+    boxes = kitti_raw_tracklets(xml_path)
+    calib = kitti_raw_calib(path)
+    result = Result(os.path.basename(path.rstrip('/')))
+    tracks, frames = run_score_clouds(tool, bins + ['--fov-min', str(-fov), '--fov-max', str(fov)], extra)
+    for b, clusters in zip(bins, frames):
+        name = os.path.splitext(os.path.basename(b))[0]
+        here = boxes.get(int(name), [])
+        points = np.fromfile(b, dtype=np.float32).reshape(-1, 4)[:, :3]
+        for box in here:
+            box['points'] = points_in_box(points, box)
+        people = [x for x in here if x['cls'] in PEOPLE_TRACKLETS and x['truncation'] != 2]
+        ignore = [x for x in here if x not in people]
+        if calib is not None:
+            width, height = image_size(os.path.join(path, 'image_02', 'data', name + '.png'))
+            R0, Tr, P2 = calib
+            in_view = lambda c: (lambda u: u is not None and 0 <= u[0] < width and 0 <= u[1] < height)(
+                project(P2, R0, Tr, (c['x'], c['y'], c['z'])))
+        else:
+            in_view = lambda c: abs(c['azimuth']) <= fov
+        seen = [c for c in clusters if in_view(c)]
+        tracked = next((c for c in clusters if c['tracked'] == 1), None)
+        evaluate_labelled(result, seen, people, ignore, range_limit, fov, tracked)
+    return result
+
+
 def kitti_calib(path):
     """R0 (rectification), Tr (velodyne -> camera) and P2 from a KITTI calib file: the object
     layout's 'R0_rect:' and 'Tr_velo_to_cam:', or the tracking layout's 'R_rect' and 'Tr_velo_cam'."""
@@ -374,6 +458,8 @@ def data_set(path):
         out.append(kitti)
     if has('label_02', 'velodyne', 'calib'):
         out.append(kitti_tracking)
+    if has('velodyne_points/data', 'tracklet_labels.xml'):
+        out.append(kitti_raw)
     if has('annotations_from_pkl.json', '*LIDAR_TOP*.pcd.bin'):
         out.append(nuscenes)
     if has('all_five_with_points.bag'):

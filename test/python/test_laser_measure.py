@@ -8,7 +8,7 @@ import laser_eval as le
 import laser_measure as lm
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-MAKE_DEMO_BAG = os.path.join(os.environ.get("RF_WS", os.path.join(ROOT, ".ws")), "devel", "lib", "reliability_fusion",
+MAKE_DEMO_BAG = os.path.join(os.environ.get("RF_WORKSPACE", os.path.join(ROOT, ".ws")), "devel", "lib", "reliability_fusion",
                              "make_demo_bag")
 
 

@@ -10,7 +10,7 @@ import pytest
 import measure_real_cloud as m
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-SCORE_CLOUDS = os.path.join(os.environ.get("RF_WS", os.path.join(ROOT, ".ws")), "devel", "lib", "reliability_fusion",
+SCORE_CLOUDS = os.path.join(os.environ.get("RF_WORKSPACE", os.path.join(ROOT, ".ws")), "devel", "lib", "reliability_fusion",
                             "score_clouds")
 SENSOR_HEIGHT = 1.73  # m, KITTI's HDL-64 above the road
 
@@ -200,3 +200,51 @@ def test_object_and_tracking_layouts_may_share_a_folder_and_one_velodyne_folder_
     assert [f for _, f in m.data_sets(str(tmp_path))] == [m.kitti, m.kitti_tracking]
     r = m.kitti(str(tmp_path), score_clouds, 45.0, 15.0, [])
     assert (r.frames, r.found, r.people) == (1, 1, 1)
+
+
+def write_raw(drive, frames=6, first_frame=0, calib=True):
+    """A KITTI raw drive (DATE/DATE_drive_0001_sync): the walker's scans and a tracklet of the
+    pedestrian from first_frame on (the labels of frame f are pose f - first_frame)."""
+    os.makedirs(os.path.join(drive, "velodyne_points", "data"))
+    for k in range(frames):
+        cylinders, spheres = person(*walker(k))
+        scan(cylinders, spheres).tofile(os.path.join(drive, "velodyne_points", "data", "%010d.bin" % k))
+    poses = "".join("<item><tx>%.3f</tx><ty>%.3f</ty><tz>%.3f</tz><rx>0</rx><ry>0</ry><rz>0</rz><state>1</state>"
+                    "<occlusion>0</occlusion><truncation>0</truncation></item>" % (walker(k) + (-SENSOR_HEIGHT,))
+                    for k in range(first_frame, frames))
+    with open(os.path.join(drive, "tracklet_labels.xml"), "w") as f:
+        f.write('<?xml version="1.0" encoding="UTF-8" standalone="yes" ?>\n<!DOCTYPE boost_serialization>\n'
+                '<boost_serialization signature="serialization::archive" version="9"><tracklets>'
+                "<count>1</count><item_version>1</item_version><item><objectType>Pedestrian</objectType>"
+                "<h>1.75</h><w>0.8</w><l>0.8</l><first_frame>%d</first_frame><poses><count>%d</count>"
+                "<item_version>2</item_version>%s</poses><finished>1</finished></item></tracklets>"
+                "</boost_serialization>\n" % (first_frame, frames - first_frame, poses))
+    if calib:
+        date = os.path.dirname(drive)
+        with open(os.path.join(date, "calib_cam_to_cam.txt"), "w") as f:
+            f.write("calib_time: 09-Jan-2012 13:57:47\nR_rect_00: 1 0 0 0 1 0 0 0 1\nP_rect_02: %s\n" %
+                    " ".join(map(str, P2)))
+        r = [TR_VELO_CAM[i] for i in (0, 1, 2, 4, 5, 6, 8, 9, 10)]
+        with open(os.path.join(date, "calib_velo_to_cam.txt"), "w") as f:
+            f.write("calib_time: 15-Mar-2012 11:37:16\nR: %s\nT: 0 0 0\n" % " ".join(map(str, r)))
+
+
+def test_a_kitti_raw_drive_is_scored_as_a_sequence_against_its_tracklets(tmp_path, score_clouds):
+    drive = str(tmp_path / "2011_09_26" / "2011_09_26_drive_0001_sync")
+    write_raw(drive)
+    assert [(os.path.relpath(p, str(tmp_path)), f) for p, f in m.data_sets(str(tmp_path))] == [
+        ("2011_09_26/2011_09_26_drive_0001_sync", m.kitti_raw)]
+    r = m.kitti_raw(drive, score_clouds, 45.0, 15.0, [])
+    assert (r.frames, r.found, r.people, r.tracked_hits, r.tracked_frames, r.false_positives) == (6, 6, 6, 6, 6, 0)
+    assert m.kitti_raw_calib(drive) is not None
+
+
+def test_a_tracklet_starting_later_labels_only_its_frames_and_without_calibration_the_field_of_view_crops(
+        tmp_path, score_clouds):
+    drive = str(tmp_path / "2011_09_26" / "2011_09_26_drive_0002_sync")
+    write_raw(drive, first_frame=2, calib=False)
+    assert m.kitti_raw_calib(drive) is None
+    r = m.kitti_raw(drive, score_clouds, 45.0, 15.0, [])
+    # frames 0 and 1: the person is there but not labelled: their cluster is a false positive
+    assert (r.found, r.people, r.false_positives) == (4, 4, 2)
+    assert (r.tracked_hits, r.tracked_frames) == (4, 6)
