@@ -317,12 +317,18 @@ def image_size(png):
         return 1242, 375
 
 
+GROUND_CLEARANCE = 0.1  # m: points this close above a box's bottom are the ground it stands on
+
+
 def points_in_box(points, box, margin=0.0):
+    """LiDAR points on the labelled object: inside its box and more than GROUND_CLEARANCE above its
+    bottom (a box stands on the road: the road under it is no sight of the person)."""
     d = points[:, :2] - np.array([box['x'], box['y']])
     c, s = math.cos(box['yaw']), math.sin(box['yaw'])
     u, v = d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
+    bottom = box['z'] - box['h'] / 2
     inside = (np.abs(u) <= box['l'] / 2 + margin) & (np.abs(v) <= box['w'] / 2 + margin) & \
-             (np.abs(points[:, 2] - box['z']) <= box['h'] / 2)
+             (points[:, 2] > bottom + GROUND_CLEARANCE) & (points[:, 2] <= bottom + box['h'])
     return int(inside.sum())
 
 

@@ -120,7 +120,9 @@ def test_a_frame_whose_label_is_elsewhere_counts_its_cluster_as_a_false_positive
     moved = lambda k: (walker(k)[0], 4.0) if k == 3 else walker(k)
     write_tracking(str(tmp_path), labelled=moved)
     r = m.kitti_tracking(str(tmp_path), score_clouds, 45.0, 15.0, [])
-    assert (r.found, r.people) == (5, 6)  # the labelled person 3 m to the side is missed
+    # the box 3 m to the side holds no point on a body (the road under it does not count): no one
+    # was seen there, so that label counts neither way
+    assert (r.found, r.people) == (5, 5)
     assert r.false_positives == 1
     assert (r.tracked_hits, r.tracked_frames) == (5, 6)
 
