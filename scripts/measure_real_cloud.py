@@ -97,12 +97,29 @@ def evaluate_labelled(result, clusters, people, ignore, range_limit, fov, tracke
 PEOPLE_CLASSES = ('Pedestrian', 'Cyclist', 'Person_sitting', 'Person')  # 'Person': KITTI tracking's sitting person
 
 
+def kitti_tracking_labels(path):
+    """{frame: [label fields in the object format]} of a KITTI tracking label file (frame track_id
+    type ...: the first two fields dropped)."""
+    by_frame = {}
+    for line in open(path):
+        f = line.split()
+        if len(f) >= 17:
+            by_frame.setdefault(int(f[0]), []).append(f[2:])
+    return by_frame
+
+
+def image_point(cluster, calib, width, height):
+    """The cluster's centroid in the camera image (u, v), or None when it is outside it."""
+    R0, Tr, P2 = calib
+    u = project(P2, R0, Tr, (cluster['x'], cluster['y'], cluster['z']))
+    return u if u is not None and 0 <= u[0] < width and 0 <= u[1] < height else None
+
+
 def kitti_frame(result, velodyne, clusters, calib, labels, image, range_limit, fov):
     """One labelled KITTI frame: its velodyne file, the clusters score_clouds wrote for it, its calib
     (R0, Tr, P2), its label lines in the object format (type ... h w l x y z ry) and its image (for
     the camera's view: clusters outside it are unlabelled)."""
-    R0, Tr, P2 = calib
-    boxes, dontcare = kitti_boxes(labels, R0, Tr)
+    boxes, dontcare = kitti_boxes(labels, calib[0], calib[1])
     points = np.fromfile(velodyne, dtype=np.float32).reshape(-1, 4)[:, :3]
     width, height = image_size(image)
     for box in boxes:
@@ -111,8 +128,8 @@ def kitti_frame(result, velodyne, clusters, calib, labels, image, range_limit, f
     ignore = [x for x in boxes if x not in people and x['cls'] in ('Misc', 'DontCare')]
     seen = []
     for c in clusters:
-        u = project(P2, R0, Tr, (c['x'], c['y'], c['z']))
-        if u is None or not (0 <= u[0] < width and 0 <= u[1] < height):
+        u = image_point(c, calib, width, height)
+        if u is None:
             continue
         if any(d[0] <= u[0] <= d[2] and d[1] <= u[1] <= d[3] for d in dontcare) and \
                 not any(in_box(c['x'], c['y'], p) for p in people):
@@ -169,11 +186,7 @@ def kitti_tracking(path, tool, fov, range_limit, extra):
     result = Result('%s (%d sequence%s)' % (os.path.basename(path.rstrip('/')), len(sequences),
                                             's' if len(sequences) > 1 else ''))
     for seq, bins, labels, calib in sequences:
-        by_frame = {}
-        for line in open(labels):
-            f = line.split()
-            if len(f) >= 17:
-                by_frame.setdefault(int(f[0]), []).append(f[2:])
+        by_frame = kitti_tracking_labels(labels)
         if not by_frame:
             continue
         tracks, frames = run_score_clouds(tool, bins + ['--fov-min', str(-fov), '--fov-max', str(fov)], extra)
@@ -258,12 +271,9 @@ def kitti_raw(path, tool, fov, range_limit, extra):
         ignore = [x for x in here if x not in people]
         if calib is not None:
             width, height = image_size(os.path.join(path, 'image_02', 'data', name + '.png'))
-            R0, Tr, P2 = calib
-            in_view = lambda c: (lambda u: u is not None and 0 <= u[0] < width and 0 <= u[1] < height)(
-                project(P2, R0, Tr, (c['x'], c['y'], c['z'])))
+            seen = [c for c in clusters if image_point(c, calib, width, height) is not None]
         else:
-            in_view = lambda c: abs(c['azimuth']) <= fov
-        seen = [c for c in clusters if in_view(c)]
+            seen = [c for c in clusters if abs(c['azimuth']) <= fov]
         tracked = next((c for c in clusters if c['tracked'] == 1), None)
         evaluate_labelled(result, seen, people, ignore, range_limit, fov, tracked)
     return result

@@ -11,7 +11,7 @@ void CloudTracker::reset()
   has_track_ = false;
   missed_ = 0;
   challenged_ = 0;
-  sightings_ = 0;
+  velocity_known_ = false;
   velocity_.setZero();
 }
 
@@ -58,7 +58,7 @@ int CloudTracker::continueTrack(const std::vector<ClusterScore>& clusters, const
   // seen once: the velocity (the person's and the sensor's own motion) is not known yet, so the
   // second sighting may be farther (start_gate, growing once if that cloud missed it), but beyond
   // `gate` only a cluster likely to be a person (start_score) is taken for it
-  const bool first_step = sightings_ < 2;
+  const bool first_step = !velocity_known_;
   const float wide = std::max(p_.start_gate, p_.gate) * static_cast<float>(std::min(1 + missed_, 2));
   float best = first_step ? wide : p_.gate;
   int chosen = -1;
@@ -83,7 +83,7 @@ int CloudTracker::continueTrack(const std::vector<ClusterScore>& clusters, const
                            : Eigen::Vector3f(0.5f * (now - position_) + 0.5f * velocity_);
     position_ = now;
     missed_ = 0;
-    sightings_ = 2;
+    velocity_known_ = true;
   }
   else
   {
@@ -114,7 +114,7 @@ int CloudTracker::startTrack(const std::vector<ClusterScore>& clusters, const Ei
     position_ = to_work * clusters[static_cast<std::size_t>(chosen)].centroid;
     velocity_.setZero();
     missed_ = 0;
-    sightings_ = 1;
+    velocity_known_ = false;
   }
   return chosen;
 }

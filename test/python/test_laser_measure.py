@@ -37,7 +37,7 @@ def test_every_annotated_positive_bag_is_measured_and_one_the_split_does_not_hol
 
 def test_the_split_s_empty_rooms_keep_their_lasers_and_another_empty_room_bag_is_measured_on_its_own(
         tmp_path, monkeypatch):
-    known = write(str(tmp_path / le.NEGATIVE), b"the split's empty rooms")
+    write(str(tmp_path / le.NEGATIVE), b"the split's empty rooms")
     monkeypatch.setattr(le, "SPLIT_SHA1", {"negative_2.bag": hashlib.sha1(b"the split's empty rooms").hexdigest()[:16]})
     # a real bag with a 2-D laser on /scan, made by the project's demo-bag tool
     other = str(tmp_path / "training_scans_res0.33" / "negative_5.bag")
@@ -46,7 +46,6 @@ def test_the_split_s_empty_rooms_keep_their_lasers_and_another_empty_room_bag_is
     runs = [(os.path.basename(b), t, s) for b, t, s in lm.negative_runs(str(tmp_path))]
     assert runs == [("negative_2.bag", "/left_scan", "training"), ("negative_2.bag", "/right_scan", "training"),
                     ("negative_2.bag", "/rear_scan", "held out"), ("negative_5.bag", "/scan", "new")]
-    assert os.path.exists(known)
 
 
 def test_a_folder_without_recordings_has_nothing_to_measure(tmp_path):

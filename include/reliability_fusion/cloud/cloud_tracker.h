@@ -47,7 +47,7 @@ private:
   Eigen::Vector3f position_ = Eigen::Vector3f::Zero();  // work frame
   Eigen::Vector3f velocity_ = Eigen::Vector3f::Zero();
   int missed_ = 0;
-  int sightings_ = 0;   // clouds the track was seen in (1: its velocity is not known yet)
+  bool velocity_known_ = false;  // the track was seen in two clouds
   int challenged_ = 0;  // clouds in a row with a better person than the tracked one
 };
 
