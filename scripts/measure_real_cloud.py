@@ -355,24 +355,151 @@ def nuscenes(path, tool, fov, range_limit, extra):
     result = Result(os.path.basename(path.rstrip('/')))
     sample = json.load(open(ann))['sample']
     T = np.array(sample['lidar_points']['lidar2ego'])
-    yaw = math.degrees(math.atan2(T[1, 0], T[0, 0]))
-    pitch = math.degrees(-math.asin(max(-1.0, min(1.0, T[2, 0]))))
-    roll = math.degrees(math.atan2(T[2, 1], T[2, 2]))
-    transform = ','.join('%.6f' % v for v in (T[0, 3], T[1, 3], T[2, 3], yaw, pitch, roll))
-    tracks, frames = run_score_clouds(
-        tool, bins[:1] + ['--transform', transform, '--fov-min', str(-fov), '--fov-max', str(fov),
-                          '--min-range', str(EGO_RADIUS)], extra)
+    tracks, frames = run_score_clouds(tool, bins[:1] + ego_frame_options(T, fov), extra)
     people, ignore = [], []
     for inst in sample['instances']:
         x, y, z, l, w, h, yaw_box = inst['bbox_3d']
-        e = T @ np.array([x, y, z, 1.0])
-        box = dict(x=x, y=y, z=z, l=l, w=w, h=h, yaw=yaw_box, points=inst.get('num_lidar_pts', 1),
-                   range=math.hypot(x, y), azimuth=math.degrees(math.atan2(e[1], e[0] - T[0, 3])))
+        box = ego_box(x, y, z, l, w, h, yaw_box, inst.get('num_lidar_pts', 1), T)
         label = inst['bbox_label_3d']
         (people if label in (7, 5) else ignore if label == -1 else []).append(box)
     clusters = frames[0]
     tracked = next((c for c in clusters if c['tracked'] == 1), None)
     evaluate_labelled(result, clusters, people, ignore, range_limit, fov, tracked)
+    return result
+
+
+def ego_frame_options(T, fov):
+    """score_clouds options for a LiDAR whose pose on the car is T (4x4, LiDAR -> ego): the cloud is
+    scored in the ego frame (its forward axis the field of view's), without the points within
+    EGO_RADIUS (the car itself)."""
+    yaw = math.degrees(math.atan2(T[1, 0], T[0, 0]))
+    pitch = math.degrees(-math.asin(max(-1.0, min(1.0, T[2, 0]))))
+    roll = math.degrees(math.atan2(T[2, 1], T[2, 2]))
+    transform = ','.join('%.6f' % v for v in (T[0, 3], T[1, 3], T[2, 3], yaw, pitch, roll))
+    return ['--transform', transform, '--fov-min', str(-fov), '--fov-max', str(fov), '--min-range', str(EGO_RADIUS)]
+
+
+def ego_box(x, y, z, l, w, h, yaw, points, T):
+    """A labelled box in the LiDAR frame (centre x y z, length along yaw, width, height) with its
+    range from the LiDAR and its azimuth about the LiDAR from the car's forward axis (T: LiDAR -> ego)."""
+    e = T[:3, :3] @ np.array([x, y, z])
+    return dict(x=x, y=y, z=z, l=l, w=w, h=h, yaw=yaw, points=points, range=math.hypot(x, y),
+                azimuth=math.degrees(math.atan2(e[1], e[0])))
+
+
+# ---- nuScenes' own tables (v1.0-mini, v1.0-trainval, ...), as its devkit reads them -----------------
+NUSCENES_PEOPLE = ('human.pedestrian.adult', 'human.pedestrian.child', 'human.pedestrian.construction_worker',
+                   'human.pedestrian.police_officer')
+# a person on or with something: a detection there is neither found nor a false positive
+NUSCENES_IGNORE = ('human.pedestrian.personal_mobility', 'human.pedestrian.stroller', 'human.pedestrian.wheelchair')
+
+
+def quaternion_matrix(q):
+    """The rotation matrix of a quaternion [w, x, y, z] (nuScenes' order)."""
+    w, x, y, z = np.asarray(q, dtype=float) / (np.linalg.norm(q) or 1.0)
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def pose_matrix(record):
+    """4x4 of a nuScenes pose record (translation, rotation): child frame -> parent frame."""
+    T = np.eye(4)
+    T[:3, :3] = quaternion_matrix(record['rotation'])
+    T[:3, 3] = record['translation']
+    return T
+
+
+class NuScenes:
+    """The tables of a nuScenes data root (the folder holding samples/, sweeps/ and v1.0-*/): for each
+    scene and sensor channel its sample_data in time order (keyframes and sweeps), each keyframe's
+    annotations, and the poses that move a global box into a sensor's frame."""
+
+    def __init__(self, root):
+        self.root = root
+        version = sorted(glob.glob(os.path.join(root, 'v1.0-*', 'sample_annotation.json')))[0]
+        load = lambda name: json.load(open(os.path.join(os.path.dirname(version), name + '.json')))
+        index = lambda name: {r['token']: r for r in load(name)}
+        self.samples, self.ego, self.calibrated = index('sample'), index('ego_pose'), index('calibrated_sensor')
+        self.scenes = {r['token']: r.get('name', r['token']) for r in load('scene')}
+        category = {r['token']: r['name'] for r in load('category')}
+        instance = {r['token']: category[r['category_token']] for r in load('instance')}
+        attribute = {r['token']: r['name'] for r in load('attribute')}
+        self.annotations = {}
+        for a in load('sample_annotation'):
+            a['category'] = instance[a['instance_token']]
+            a['attributes'] = [attribute[t] for t in a.get('attribute_tokens', [])]
+            self.annotations.setdefault(a['sample_token'], []).append(a)
+        self.data = load('sample_data')
+        for d in self.data:  # samples/CHANNEL/FILE or sweeps/CHANNEL/FILE
+            parts = d['filename'].replace('\\', '/').split('/')
+            d['channel'] = parts[-2] if len(parts) >= 2 else ''
+
+    def sequences(self, channel):
+        """[(scene name, [sample_data of the channel in time order, its file on disk])]: the files
+        that are not on disk are left out."""
+        by_scene = {}
+        for d in self.data:
+            if d['channel'] == channel and d['sample_token'] in self.samples and \
+                    os.path.isfile(os.path.join(self.root, d['filename'])):
+                by_scene.setdefault(self.samples[d['sample_token']]['scene_token'], []).append(d)
+        return [(self.scenes.get(s, s), sorted(v, key=lambda d: d['timestamp'])) for s, v in sorted(
+            by_scene.items(), key=lambda kv: min(d['timestamp'] for d in kv[1]))]
+
+    def channels(self, prefix):
+        """The keyframe channels (samples/CHANNEL/) whose names start with prefix, sorted."""
+        return sorted({d['channel'] for d in self.data if d['is_key_frame'] and d['channel'].startswith(prefix)})
+
+    def sensor_pose(self, d):
+        """4x4 of the sensor of sample_data d: sensor -> ego."""
+        return pose_matrix(self.calibrated[d['calibrated_sensor_token']])
+
+    def boxes(self, d):
+        """The annotations of keyframe d in its sensor's frame: (annotation, centre, rotation, size
+        [w, l, h])."""
+        to_sensor = np.linalg.inv(self.sensor_pose(d)) @ np.linalg.inv(pose_matrix(self.ego[d['ego_pose_token']]))
+        out = []
+        for a in self.annotations.get(d['sample_token'], []):
+            centre = (to_sensor @ np.append(np.asarray(a['translation'], dtype=float), 1.0))[:3]
+            out.append((a, centre, to_sensor[:3, :3] @ quaternion_matrix(a['rotation']), a['size']))
+        return out
+
+
+def nuscenes_kind(a):
+    """'person' (a pedestrian, or a bicycle with its rider: a cyclist), 'ignore' or 'other'."""
+    if a['category'] in NUSCENES_PEOPLE or (a['category'] == 'vehicle.bicycle' and
+                                            'cycle.with_rider' in a['attributes']):
+        return 'person'
+    return 'ignore' if a['category'] in NUSCENES_IGNORE else 'other'
+
+
+def nuscenes_tables(path, tool, fov, range_limit, extra):
+    """nuScenes' own layout (samples/LIDAR_TOP/, sweeps/LIDAR_TOP/, v1.0-*/ tables; 32 beams, 20 Hz).
+    Each scene is scored as one sequence of all its LIDAR_TOP clouds, keyframes and sweeps (the
+    tracker runs at the sensor's rate, as on a robot), in the ego frame as the mmdetection3d sample
+    is; the keyframes (2 Hz) are judged against their annotations, moved from the global frame into
+    the LiDAR's with the ego pose and the LiDAR's calibration. People: the pedestrian categories
+    and bicycles with a rider; strollers, wheelchairs and personal mobility are ignored; a parked
+    bicycle is not a person."""
+    db = NuScenes(path)
+    scenes = [(name, chain) for name, chain in db.sequences('LIDAR_TOP') if any(d['is_key_frame'] for d in chain)]
+    if not scenes:
+        return None
+    result = Result('%s (%d scene%s)' % (os.path.basename(path.rstrip('/')), len(scenes), 's' if len(scenes) > 1 else ''))
+    for _, chain in scenes:
+        T = db.sensor_pose(chain[0])
+        files = [os.path.join(path, d['filename']) for d in chain]
+        tracks, frames = run_score_clouds(tool, files + ego_frame_options(T, fov), extra)
+        for d, clusters in zip(chain, frames):
+            if not d['is_key_frame']:
+                continue
+            people, ignore = [], []
+            for a, c, R, (w, l, h) in db.boxes(d):
+                box = ego_box(c[0], c[1], c[2], l, w, h, math.atan2(R[1, 0], R[0, 0]), a.get('num_lidar_pts', 1), T)
+                kind = nuscenes_kind(a)
+                (people if kind == 'person' else ignore if kind == 'ignore' else []).append(box)
+            tracked = next((c for c in clusters if c['tracked'] == 1), None)
+            evaluate_labelled(result, clusters, people, ignore, range_limit, fov, tracked)
     return result
 
 
@@ -478,6 +605,8 @@ def data_set(path):
         out.append(kitti_raw)
     if has('annotations_from_pkl.json', '*LIDAR_TOP*.pcd.bin'):
         out.append(nuscenes)
+    if has('v1.0-*/sample_annotation.json', 'samples/LIDAR_TOP'):
+        out.append(nuscenes_tables)
     if has('all_five_with_points.bag'):
         out.append(tue)
     if has('five_people.pcd'):

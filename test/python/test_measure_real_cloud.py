@@ -7,6 +7,7 @@ import os
 import numpy as np
 import pytest
 
+import helpers as h
 import measure_real_cloud as m
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
@@ -250,3 +251,74 @@ def test_a_tracklet_starting_later_labels_only_its_frames_and_without_calibratio
     # frames 0 and 1: the person is there but not labelled: their cluster is a false positive
     assert (r.found, r.people, r.false_positives) == (4, 4, 2)
     assert (r.tracked_hits, r.tracked_frames) == (4, 6)
+
+
+# ---- nuScenes' own layout ----------------------------------------------------------------------------
+CAR_START, CAR_YAW = (100.0, 50.0), math.radians(30)  # the car's first pose in the global frame
+LIDAR_YAW = -math.pi / 2  # LIDAR_TOP's x axis points to the car's right, as nuScenes' does
+LIDAR_X = 0.9             # m ahead of the car's origin (on the ground)
+
+
+def car_to_global(x, y):
+    c, s = math.cos(CAR_YAW), math.sin(CAR_YAW)
+    return CAR_START[0] + c * x - s * y, CAR_START[1] + s * x + c * y
+
+
+def write_nuscenes_scene(root, clouds=7, keyframes=(0, 3, 6), others=lambda k: []):
+    """One scene: LIDAR_TOP clouds at 20 Hz from a car driving 0.5 m per cloud (10 m/s) towards the
+    walker's person, standing 12 m ahead and 1 m left of the car's start, and past a 2.5 m pole;
+    clouds in `keyframes` are keyframes with the person's annotation (global frame), the others
+    sweeps. others(k): (x, y, category) person-shaped things in cloud k, in the start's car frame,
+    annotated with their category."""
+    person_at = (12.0, 1.0)
+    frames, annotations = [], []
+    for k in range(clouds):
+        sample = sum(1 for f in keyframes if f < k) if k not in keyframes else keyframes.index(k)
+        frames.append(("LIDAR_TOP", 1000000 + 50000 * k, k in keyframes, min(sample, len(keyframes) - 1),
+                       car_to_global(0.5 * k, 0.0) + (CAR_YAW,)))
+        if k in keyframes:
+            for x, y, category in [person_at + ("human.pedestrian.adult",)] + others(k):
+                annotations.append((keyframes.index(k), category, car_to_global(x, y) + (0.875,), (0.7, 0.9, 1.75),
+                                    CAR_YAW, [], "4"))
+    files = h.write_nuscenes(root, frames, {"LIDAR_TOP": ((LIDAR_X, 0.0, SENSOR_HEIGHT), h.yaw_quaternion(LIDAR_YAW), [])},
+                             annotations, samples=len(keyframes))
+    for k, path in enumerate(files):
+        ahead = lambda x, y: (x - 0.5 * k - LIDAR_X, y)  # the start's car frame -> the LiDAR's position, car's axes
+        cylinders, spheres = person(*ahead(*person_at))
+        for x, y, _ in others(k):
+            c, sp = person(*ahead(x, y))
+            cylinders, spheres = cylinders + c, spheres + sp
+        points = scan(cylinders + [ahead(6.0, -2.0) + (0.05, 0.0, 2.5)], spheres)
+        lidar = np.zeros((len(points), 5), dtype=np.float32)  # x y z intensity ring, in the LiDAR's axes
+        lidar[:, 0], lidar[:, 1], lidar[:, 2:4] = -points[:, 1], points[:, 0], points[:, 2:4]
+        lidar.tofile(path)
+
+
+def test_a_nuscenes_scene_is_scored_as_one_sequence_and_judged_at_its_keyframes(tmp_path, score_clouds):
+    root = tmp_path / "datasets" / "nuscenes"
+    write_nuscenes_scene(str(root))
+    assert [(os.path.relpath(p, str(tmp_path)), f) for p, f in m.data_sets(str(tmp_path))] == [
+        ("datasets/nuscenes", m.nuscenes_tables)]
+    r = m.nuscenes_tables(str(root), score_clouds, 45.0, 15.0, [])
+    assert r.name == "nuscenes (1 scene)"
+    # the global boxes land on the person only through the car's pose and the LiDAR's mounting
+    assert (r.frames, r.found, r.people, r.tracked_hits, r.tracked_frames, r.false_positives) == (3, 3, 3, 3, 3, 0)
+
+
+def test_a_nuscenes_scene_runs_the_tracker_over_its_sweeps_too(tmp_path, score_clouds):
+    # from cloud 2 on, a person-shaped thing annotated as a stroller (ignored) stands 5 m nearer: the
+    # track moves to it after switch_clouds (3) clouds in a row, at cloud 4; so keyframe 3 is still
+    # on the person and keyframe 6 on the stroller. Keyframes alone would never switch (3 of 3),
+    # snapshots would switch at once (1 of 3).
+    write_nuscenes_scene(str(tmp_path), others=lambda k: [(7.0, -1.0, "human.pedestrian.stroller")] if k >= 2 else [])
+    r = m.nuscenes_tables(str(tmp_path), score_clouds, 45.0, 15.0, [])
+    assert (r.tracked_hits, r.tracked_frames) == (2, 3)
+    assert (r.found, r.people) == (3, 3) and r.false_positives == 0  # the stroller is no false positive
+
+
+def test_nuscenes_people_are_pedestrians_and_cyclists_and_a_parked_bicycle_is_not_one():
+    kind = lambda category, attributes=(): m.nuscenes_kind({"category": category, "attributes": list(attributes)})
+    assert kind("human.pedestrian.adult") == "person" and kind("human.pedestrian.police_officer") == "person"
+    assert kind("vehicle.bicycle", ["cycle.with_rider"]) == "person"
+    assert kind("vehicle.bicycle", ["cycle.without_rider"]) == "other"
+    assert kind("human.pedestrian.wheelchair") == "ignore" and kind("movable_object.barrier") == "other"
