@@ -44,6 +44,9 @@ class Result:
 
 
 def run_score_clouds(tool, args, extra):
+    clouds = sum(1 for x in args if os.path.isfile(x))
+    if clouds >= 100:  # a long sequence: about 10-30 ms a cloud
+        print('measure-real-cloud:   %d clouds in one sequence' % clouds, file=sys.stderr)
     with tempfile.TemporaryDirectory() as tmp:
         clusters = os.path.join(tmp, 'clusters.csv')
         cmd = [tool] + args + ['--clusters', clusters] + extra
@@ -723,6 +726,7 @@ def main(argv):
     a.extra = extra
     results = []
     for path, function in data_sets(a.data):
+        print('measure-real-cloud: scoring %s (%s)' % (os.path.relpath(path, a.data), function.__name__), file=sys.stderr)
         r = function(path, a.score_clouds, a.fov, a.range, a.extra)
         if r is not None:
             results.append(r)
