@@ -420,7 +420,14 @@ class NuScenes:
 
     def __init__(self, root):
         self.root = root
-        version = sorted(glob.glob(os.path.join(root, 'v1.0-*', 'sample_annotation.json')))[0]
+        # the devkit's root may hold several versions side by side (v1.0-test's annotations are
+        # empty; v1.0-mini's scenes are also in v1.0-trainval): the one with the most annotations
+        versions = sorted(glob.glob(os.path.join(root, 'v1.0-*', 'sample_annotation.json')))
+        version = max(versions, key=os.path.getsize)
+        self.version = os.path.basename(os.path.dirname(version))
+        if len(versions) > 1:
+            print('nuScenes: the tables of %s (of %s)' % (self.version, ', '.join(
+                os.path.basename(os.path.dirname(v)) for v in versions)), file=sys.stderr)
         load = lambda name: json.load(open(os.path.join(os.path.dirname(version), name + '.json')))
         index = lambda name: {r['token']: r for r in load(name)}
         self.samples, self.ego, self.calibrated = index('sample'), index('ego_pose'), index('calibrated_sensor')
@@ -438,13 +445,13 @@ class NuScenes:
             parts = d['filename'].replace('\\', '/').split('/')
             d['channel'] = parts[-2] if len(parts) >= 2 else ''
 
-    def sequences(self, channel):
+    def sequences(self, channel, keyframes_only=False):
         """[(scene name, [sample_data of the channel in time order, its file on disk])]: the files
-        that are not on disk are left out."""
+        that are not on disk are left out (and the sweeps, keyframes_only)."""
         by_scene = {}
         for d in self.data:
-            if d['channel'] == channel and d['sample_token'] in self.samples and \
-                    os.path.isfile(os.path.join(self.root, d['filename'])):
+            if d['channel'] == channel and (d['is_key_frame'] or not keyframes_only) and \
+                    d['sample_token'] in self.samples and os.path.isfile(os.path.join(self.root, d['filename'])):
                 by_scene.setdefault(self.samples[d['sample_token']]['scene_token'], []).append(d)
         return [(self.scenes.get(s, s), sorted(v, key=lambda d: d['timestamp'])) for s, v in sorted(
             by_scene.items(), key=lambda kv: min(d['timestamp'] for d in kv[1]))]
@@ -469,11 +476,13 @@ class NuScenes:
 
 
 def nuscenes_kind(a):
-    """'person' (a pedestrian, or a bicycle with its rider: a cyclist), 'ignore' or 'other'."""
-    if a['category'] in NUSCENES_PEOPLE or (a['category'] == 'vehicle.bicycle' and
-                                            'cycle.with_rider' in a['attributes']):
+    """'person' (a pedestrian, or a bicycle with its rider: a cyclist), 'ignore' (a motorcycle's
+    rider, a stroller, a wheelchair, personal mobility) or 'other' (a parked bicycle among them)."""
+    ridden = 'cycle.with_rider' in a['attributes']
+    if a['category'] in NUSCENES_PEOPLE or (a['category'] == 'vehicle.bicycle' and ridden):
         return 'person'
-    return 'ignore' if a['category'] in NUSCENES_IGNORE else 'other'
+    return 'ignore' if a['category'] in NUSCENES_IGNORE or (a['category'] == 'vehicle.motorcycle' and ridden) \
+        else 'other'
 
 
 def nuscenes_tables(path, tool, fov, range_limit, extra):
@@ -481,9 +490,8 @@ def nuscenes_tables(path, tool, fov, range_limit, extra):
     Each scene is scored as one sequence of all its LIDAR_TOP clouds, keyframes and sweeps (the
     tracker runs at the sensor's rate, as on a robot), in the ego frame as the mmdetection3d sample
     is; the keyframes (2 Hz) are judged against their annotations, moved from the global frame into
-    the LiDAR's with the ego pose and the LiDAR's calibration. People: the pedestrian categories
-    and bicycles with a rider; strollers, wheelchairs and personal mobility are ignored; a parked
-    bicycle is not a person."""
+    the LiDAR's with the cloud's ego pose and the LiDAR's calibration. People, ignored and other
+    boxes: nuscenes_kind."""
     db = NuScenes(path)
     scenes = [(name, chain) for name, chain in db.sequences('LIDAR_TOP') if any(d['is_key_frame'] for d in chain)]
     if not scenes:

@@ -141,25 +141,30 @@ def test_nuscenes_own_tables_give_each_camera_keyframe_its_people_projected_and_
         return (car[0] + math.cos(car_yaw) * x - math.sin(car_yaw) * y,
                 car[1] + math.sin(car_yaw) * x + math.cos(car_yaw) * y, 0.9)
 
-    frames = [("CAM_FRONT", 1000, True, 0, car + (car_yaw,)), ("CAM_FRONT", 1083, False, 0, car + (car_yaw,))]
+    # the LiDAR's keyframe of the same sample was taken 2 m further back: each image has its own pose
+    frames = [("CAM_FRONT", 1000, True, 0, car + (car_yaw,)), ("CAM_FRONT", 1083, False, 0, car + (car_yaw,)),
+              ("LIDAR_TOP", 800, True, 0, world(-2.0, 0.0)[:2] + (car_yaw,))]
     # the camera 1.5 m ahead and up, looking forward: optical x right, y down, z forward
-    sensors = {"CAM_FRONT": ((1.5, 0.0, 1.5), [0.5, -0.5, 0.5, -0.5], [[1000, 0, 800], [0, 1000, 450], [0, 0, 1]])}
+    sensors = {"CAM_FRONT": ((1.5, 0.0, 1.5), [0.5, -0.5, 0.5, -0.5], [[1000, 0, 800], [0, 1000, 450], [0, 0, 1]]),
+               "LIDAR_TOP": ((0.9, 0.0, 1.8), [1.0, 0.0, 0.0, 0.0], [])}
     size = (0.6, 1.0, 1.8)  # w, l, h: 1 m long along the car's axis, 10 m ahead of the camera
     annotations = [(0, "human.pedestrian.adult", world(11.5, 0.0), size, car_yaw, [], "4"),
                    (0, "human.pedestrian.child", world(6.5, 4.0), size, car_yaw, [], "3"),    # cut by the image's edge
                    (0, "human.pedestrian.adult", world(20.0, 3.0), size, car_yaw, [], "1"),   # 0-40% visible
                    (0, "vehicle.bicycle", world(15.0, -3.0), size, car_yaw, ["cycle.with_rider"], "4"),
+                   (0, "human.pedestrian.stroller", world(18.0, -1.0), size, car_yaw, [], "4"),
                    (0, "human.pedestrian.adult", world(-10.0, 0.0), size, car_yaw, [], "4"),  # behind the camera
                    (0, "vehicle.car", world(25.0, -6.0), (1.8, 4.5, 1.5), car_yaw, [], "4")]
     files = write_nuscenes(str(tmp_path / "nuscenes"), frames, sensors, annotations, samples=1)
     for f in files:
         touch(f)
     sets = mr.nuscenes_images(str(tmp_path))
-    (image,) = sets["nuscenes"]  # the sweep is not a labelled image
+    (image,) = sets["nuscenes"]  # the sweep is not a labelled image, the LiDAR's no image
     assert image.path == files[0] and image.match_iou == 0.3
     # corners 9.5-10.5 m deep, 0.3 m to either side, 0.3 m above to 1.5 m below the camera
     assert [round(v, 2) for v in image.people[0]] == [768.42, 418.42, 831.58, 607.89]
-    # the child: the corners' box from u = -155 is clipped at the image's left edge
-    assert [round(v, 2) for v in image.people[1]] == [0.0, 383.33, 127.27, 783.33]
-    assert len(image.people) == 2 and len(image.ignore) == 2  # the hidden pedestrian and the cyclist
+    # the child, 5 m ahead and 4 m left, cut by the image's left edge: the corners' hull clipped to
+    # the image, then boxed (the corners' box clipped would reach 383.33-783.33)
+    assert [round(v, 2) for v in image.people[1]] == [0.0, 385.14, 127.27, 774.32]
+    assert len(image.people) == 2 and len(image.ignore) == 3  # the hidden pedestrian, the cyclist, the stroller
     assert mr.kitti_object(str(tmp_path)) == {}  # its subfolders are not searched

@@ -264,12 +264,13 @@ def car_to_global(x, y):
     return CAR_START[0] + c * x - s * y, CAR_START[1] + s * x + c * y
 
 
-def write_nuscenes_scene(root, clouds=7, keyframes=(0, 3, 6), others=lambda k: []):
+def write_nuscenes_scene(root, clouds=7, keyframes=(0, 3, 6), others=lambda k: [], cyclist=False):
     """One scene: LIDAR_TOP clouds at 20 Hz from a car driving 0.5 m per cloud (10 m/s) towards the
     walker's person, standing 12 m ahead and 1 m left of the car's start, and past a 2.5 m pole;
     clouds in `keyframes` are keyframes with the person's annotation (global frame), the others
     sweeps. others(k): (x, y, category) person-shaped things in cloud k, in the start's car frame,
-    annotated with their category."""
+    annotated with their category. cyclist: a rider 1.8 m long on the bicycle along the car, the
+    body 0.7 m ahead of the box's centre (inside the box only along its length and yaw)."""
     person_at = (12.0, 1.0)
     frames, annotations = [], []
     for k in range(clouds):
@@ -280,12 +281,15 @@ def write_nuscenes_scene(root, clouds=7, keyframes=(0, 3, 6), others=lambda k: [
             for x, y, category in [person_at + ("human.pedestrian.adult",)] + others(k):
                 annotations.append((keyframes.index(k), category, car_to_global(x, y) + (0.875,), (0.7, 0.9, 1.75),
                                     CAR_YAW, [], "4"))
+            if cyclist:
+                annotations.append((keyframes.index(k), "vehicle.bicycle", car_to_global(9.0, -2.5) + (0.85,),
+                                    (0.6, 1.8, 1.7), CAR_YAW, ["cycle.with_rider"], "4"))
     files = h.write_nuscenes(root, frames, {"LIDAR_TOP": ((LIDAR_X, 0.0, SENSOR_HEIGHT), h.yaw_quaternion(LIDAR_YAW), [])},
                              annotations, samples=len(keyframes))
     for k, path in enumerate(files):
         ahead = lambda x, y: (x - 0.5 * k - LIDAR_X, y)  # the start's car frame -> the LiDAR's position, car's axes
         cylinders, spheres = person(*ahead(*person_at))
-        for x, y, _ in others(k):
+        for x, y, _ in others(k) + ([(9.7, -2.5, "")] if cyclist else []):
             c, sp = person(*ahead(x, y))
             cylinders, spheres = cylinders + c, spheres + sp
         points = scan(cylinders + [ahead(6.0, -2.0) + (0.05, 0.0, 2.5)], spheres)
@@ -296,13 +300,14 @@ def write_nuscenes_scene(root, clouds=7, keyframes=(0, 3, 6), others=lambda k: [
 
 def test_a_nuscenes_scene_is_scored_as_one_sequence_and_judged_at_its_keyframes(tmp_path, score_clouds):
     root = tmp_path / "datasets" / "nuscenes"
-    write_nuscenes_scene(str(root))
+    write_nuscenes_scene(str(root), cyclist=True)
     assert [(os.path.relpath(p, str(tmp_path)), f) for p, f in m.data_sets(str(tmp_path))] == [
         ("datasets/nuscenes", m.nuscenes_tables)]
     r = m.nuscenes_tables(str(root), score_clouds, 45.0, 15.0, [])
     assert r.name == "nuscenes (1 scene)"
-    # the global boxes land on the person only through the car's pose and the LiDAR's mounting
-    assert (r.frames, r.found, r.people, r.tracked_hits, r.tracked_frames, r.false_positives) == (3, 3, 3, 3, 3, 0)
+    # the global boxes land on the people only through the car's pose and the LiDAR's mounting, and
+    # on the cyclist's body only with the box's length along its yaw
+    assert (r.frames, r.found, r.people, r.tracked_hits, r.tracked_frames, r.false_positives) == (3, 6, 6, 3, 3, 0)
 
 
 def test_a_nuscenes_scene_runs_the_tracker_over_its_sweeps_too(tmp_path, score_clouds):
@@ -322,3 +327,18 @@ def test_nuscenes_people_are_pedestrians_and_cyclists_and_a_parked_bicycle_is_no
     assert kind("vehicle.bicycle", ["cycle.with_rider"]) == "person"
     assert kind("vehicle.bicycle", ["cycle.without_rider"]) == "other"
     assert kind("human.pedestrian.wheelchair") == "ignore" and kind("movable_object.barrier") == "other"
+    assert kind("human.pedestrian.personal_mobility") == "ignore" and kind("human.pedestrian.stroller") == "ignore"
+    assert kind("vehicle.motorcycle", ["cycle.with_rider"]) == "ignore"  # a rider, not a cyclist
+    assert kind("vehicle.motorcycle", ["cycle.without_rider"]) == "other"
+
+
+def test_of_several_nuscenes_versions_side_by_side_the_one_with_the_most_annotations_is_read(tmp_path):
+    frame = [("LIDAR_TOP", 1, True, 0, (0.0, 0.0, 0.0))]
+    sensors = {"LIDAR_TOP": ((0.9, 0.0, 1.8), [1.0, 0.0, 0.0, 0.0], [])}
+    person = (0, "human.pedestrian.adult", (10.0, 0.0, 0.9), (0.6, 0.8, 1.8), 0.0, [], "4")
+    h.write_nuscenes(str(tmp_path), frame, sensors, [person], samples=1, version="v1.0-mini")
+    h.write_nuscenes(str(tmp_path), frame, sensors, [person] * 3, samples=1, version="v1.0-trainval")
+    os.makedirs(str(tmp_path / "v1.0-test"))
+    (tmp_path / "v1.0-test" / "sample_annotation.json").write_text("[]")  # the test split has no annotations
+    db = m.NuScenes(str(tmp_path))
+    assert db.version == "v1.0-trainval" and len(db.annotations["sample0"]) == 3
