@@ -168,3 +168,17 @@ def test_nuscenes_own_tables_give_each_camera_keyframe_its_people_projected_and_
     assert [round(v, 2) for v in image.people[1]] == [0.0, 385.14, 127.27, 774.32]
     assert len(image.people) == 2 and len(image.ignore) == 3  # the hidden pedestrian, the cyclist, the stroller
     assert mr.kitti_object(str(tmp_path)) == {}  # its subfolders are not searched
+
+
+def test_coco_s_own_layout_finds_the_images_of_a_split_beside_the_annotations(tmp_path, mr):
+    coco = tmp_path / "coco"
+    touch(str(coco / "val2017" / "000000000139.jpg"))
+    touch(str(coco / "images" / "train2017" / "000000000009.jpg"))
+    (coco / "annotations").mkdir()
+    for split, image in (("val2017", "000000000139.jpg"), ("train2017", "000000000009.jpg")):
+        (coco / "annotations" / ("instances_%s.json" % split)).write_text(json.dumps({
+            "categories": [{"id": 1, "name": "person"}], "images": [{"id": 1, "file_name": image}],
+            "annotations": [{"image_id": 1, "category_id": 1, "bbox": [1, 2, 10, 40]}]}))
+    sets = mr.coco_people(str(tmp_path))
+    found = sorted(os.path.relpath(i.path, str(coco)) for images in sets.values() for i in images)
+    assert found == ["images/train2017/000000000009.jpg", "val2017/000000000139.jpg"]
