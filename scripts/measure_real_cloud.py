@@ -90,7 +90,9 @@ def evaluate_labelled(result, clusters, people, ignore, range_limit, fov, tracke
             result.false_positives += 1
         if c['score'] >= FOUND and not person and c['range'] <= FAR_RANGE:
             result.far_false_positives += 1
-    visible = [b for b in people if abs(b['azimuth']) <= fov and b['points'] > 0]
+    # the check applies where a labelled person is seen within FAR_RANGE in the field of view (the
+    # scorer's own max_range is 30 m: a person 60 m away is not one to track), or something is tracked
+    visible = [b for b in people if abs(b['azimuth']) <= fov and b['points'] > 0 and b['range'] <= FAR_RANGE]
     if visible or tracked_row is not None:
         result.tracked_frames += 1
         if tracked_row is not None and any(in_box(tracked_row['x'], tracked_row['y'], b) for b in people):

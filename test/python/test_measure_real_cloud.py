@@ -342,3 +342,17 @@ def test_of_several_nuscenes_versions_side_by_side_the_one_with_the_most_annotat
     (tmp_path / "v1.0-test" / "sample_annotation.json").write_text("[]")  # the test split has no annotations
     db = m.NuScenes(str(tmp_path))
     assert db.version == "v1.0-trainval" and len(db.annotations["sample0"]) == 3
+
+
+def test_a_frame_counts_for_the_tracked_person_when_someone_is_tracked_or_a_person_is_seen_within_25_m():
+    def frame(range_m, tracked=None, azimuth=10.0, points=30):
+        r = m.Result("x")
+        box = dict(x=range_m, y=0.0, z=0.0, l=0.8, w=0.8, h=1.7, yaw=0.0, points=points, range=range_m, azimuth=azimuth)
+        m.evaluate_labelled(r, [], [box], [], 15.0, 45.0, tracked)
+        return r.tracked_frames, r.tracked_hits
+    assert frame(20.0) == (1, 0)                  # seen within 25 m and not tracked: a miss
+    assert frame(40.0) == (0, 0)                  # beyond the scorer's range: no frame to judge
+    assert frame(20.0, azimuth=60.0) == (0, 0)    # outside the field of view
+    assert frame(20.0, points=0) == (0, 0)        # no LiDAR point on them
+    assert frame(40.0, tracked=dict(x=40.0, y=0.0)) == (1, 1)
+    assert frame(40.0, tracked=dict(x=10.0, y=0.0)) == (1, 0)
