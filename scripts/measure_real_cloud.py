@@ -220,7 +220,8 @@ def kitti_raw_tracklets(xml_path):
             tx, ty, tz, rz = (float(pose.findtext(n, '0')) for n in ('tx', 'ty', 'tz', 'rz'))
             frames.setdefault(first + k, []).append(dict(
                 cls=cls, x=tx, y=ty, z=tz + h / 2, l=l, w=w, h=h, yaw=rz, range=math.hypot(tx, ty),
-                azimuth=math.degrees(math.atan2(ty, tx)), truncation=int(float(pose.findtext('truncation', '0')))))
+                azimuth=math.degrees(math.atan2(ty, tx)), truncation=int(float(pose.findtext('truncation', '0'))),
+                occlusion=int(float(pose.findtext('occlusion', '0')))))
     return frames
 
 

@@ -2,9 +2,12 @@
 import importlib.machinery
 import importlib.util
 import json
+import math
 import os
 
 import pytest
+
+from helpers import write_nuscenes
 
 SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "measure-real")
 
@@ -133,8 +136,6 @@ def test_a_tracking_sequence_without_label_lines_is_not_labelled(tmp_path, mr):
 
 
 def test_nuscenes_own_tables_give_each_camera_keyframe_its_people_projected_and_clipped(tmp_path, mr):
-    import math
-    from helpers import write_nuscenes
     car, car_yaw = (100.0, 50.0), math.radians(30)
 
     def world(x, y):  # the car's frame -> the global frame
@@ -182,3 +183,40 @@ def test_coco_s_own_layout_finds_the_images_of_a_split_beside_the_annotations(tm
     sets = mr.coco_people(str(tmp_path))
     found = sorted(os.path.relpath(i.path, str(coco)) for images in sets.values() for i in images)
     assert found == ["images/train2017/000000000009.jpg", "val2017/000000000139.jpg"]
+
+
+def test_a_kitti_raw_drive_gives_its_frames_the_tracklets_projected_into_image_02_as_one_sequence(tmp_path, mr):
+    drive = tmp_path / "2011_09_26" / "2011_09_26_drive_0001_sync"
+    for k in range(3):
+        touch(str(drive / "image_02" / "data" / ("%010d.png" % k)))  # no PNG header: KITTI's 1242 x 375
+
+    def tracklet(kind, poses, h=1.75, w=0.6, l=1.2, first=0):
+        items = "".join("<item><tx>%g</tx><ty>%g</ty><tz>-1.73</tz><rx>0</rx><ry>0</ry><rz>%g</rz><state>1</state>"
+                        "<occlusion>%d</occlusion><truncation>0</truncation></item>" % p for p in poses)
+        return ("<item><objectType>%s</objectType><h>%g</h><w>%g</w><l>%g</l><first_frame>%d</first_frame>"
+                "<poses><count>%d</count><item_version>2</item_version>%s</poses><finished>1</finished></item>"
+                % (kind, h, w, l, first, len(poses), items))
+    turned = math.pi / 2  # the pedestrian's 1.2 m length along the velodyne's y: across the camera's view
+    (drive / "tracklet_labels.xml").write_text(
+        '<?xml version="1.0" encoding="UTF-8" standalone="yes" ?><boost_serialization><tracklets><count>4</count>'
+        + tracklet("Pedestrian", [(10, 1, turned, 0), (10, 1, turned, 0)])
+        + tracklet("Pedestrian", [(12, -3, 0, 2)], first=1)      # fully occluded in frame 1
+        + tracklet("Cyclist", [(15, 4, 0, 0)], l=1.8, first=1)
+        + tracklet("Pedestrian", [(-8, 0, 0, 0)], first=2)       # behind the car: not in the image
+        + "</tracklets></boost_serialization>\n")
+    # the camera at the velodyne, looking along its x (velodyne x forward, y left, z up -> camera x
+    # right, y down, z forward); fx = fy = 700, centre (600, 180)
+    (drive.parent / "calib_cam_to_cam.txt").write_text(
+        "calib_time: 09-Jan-2012 13:57:47\nR_rect_00: 1 0 0 0 1 0 0 0 1\nP_rect_02: 700 0 600 0 0 700 180 0 0 0 1 0\n")
+    (drive.parent / "calib_velo_to_cam.txt").write_text("calib_time: 15-Mar-2012 11:37:16\nR: 0 -1 0 0 0 -1 1 0 0\nT: 0 0 0\n")
+    sets = mr.kitti_raw_images(str(tmp_path))
+    assert list(sets) == ["2011_09_26/2011_09_26_drive_0001_sync"]
+    frames = sets["2011_09_26/2011_09_26_drive_0001_sync"]
+    assert [os.path.basename(f.path) for f in frames] == ["%010d.png" % k for k in range(3)]
+    assert all(f.sequence and f.labelled and f.match_iou == 0.3 for f in frames)  # projected 3-D boxes
+    # 10 m ahead, 1 m left, 1.2 m across: x from -1.6 to -0.4 m at depths 9.7-10.3 m; from the road
+    # (1.73 m below) to 1.75 m above it
+    assert [round(v, 2) for v in frames[0].people[0]] == [484.54, 178.56, 572.82, 304.85]
+    assert len(frames[0].people) == 1 and frames[0].ignore == []
+    assert len(frames[1].people) == 1 and len(frames[1].ignore) == 2   # the hidden pedestrian, the cyclist
+    assert frames[2].people == [] and frames[2].ignore == []            # the tracklets ended or behind
