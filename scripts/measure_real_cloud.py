@@ -5,9 +5,9 @@ Each data-set function runs score_clouds on the set's clouds and returns a Resul
 scoring >= 0.5 matched, the clusters scoring >= 0.5 that matched nobody (false positives), the
 frames whose tracked cluster (field of view: the camera's, +-fov degrees around forward) was a
 labelled person (of the frames where something is tracked or a labelled person with LiDAR points
-is within FAR_RANGE in the field of view), and (score, is_person) for every cluster whose truth is known (the reliability
-table). A cluster matches a labelled 3-D box when its centroid lies within the box's footprint grown
-by MARGIN metres.
+is within FAR_RANGE in the field of view), and (score, is_person) for every cluster whose truth
+is known (the reliability table). A cluster matches a labelled 3-D box when its centroid lies
+within the box's footprint grown by MARGIN metres.
 """
 import argparse
 import csv
@@ -353,9 +353,9 @@ def nuscenes(path, tool, fov, range_limit, extra):
     """nuScenes keyframe: *LIDAR_TOP*.pcd.bin (32 beams, float32 x y z i ring) and
     annotations_from_pkl.json (mmdetection3d: instances[].bbox_3d [x y z l w h yaw] in the LiDAR
     frame, z the centre; label 7 pedestrian, 5 bicycle (every one: the form has no rider attribute);
-    -1 ignored). The
-    cloud is scored in the ego frame (lidar2ego) so that the field of view is about the car's
-    forward axis, the front camera's, and without the points within EGO_RADIUS (the car itself)."""
+    -1 ignored). The cloud is scored in the ego frame (lidar2ego) so that the field of view is about
+    the car's forward axis, the front camera's, and without the points within EGO_RADIUS (the car
+    itself)."""
     bins = sorted(glob.glob(os.path.join(path, '*LIDAR_TOP*.pcd.bin')))
     ann = os.path.join(path, 'annotations_from_pkl.json')
     if not bins or not os.path.exists(ann):
